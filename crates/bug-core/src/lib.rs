@@ -1,0 +1,73 @@
+//! # bug-core — the engine of bugsim
+//!
+//! A `no_std` + `alloc` rebuild of the simulation platform of patent
+//! CN 104020674 A: Bug-family obstacle avoidance for vehicles whose range
+//! sensor sees less than 360°. The patent's seven Simulink blocks are seven
+//! modules with typed inputs and outputs:
+//!
+//! | module | patent block |
+//! |---|---|
+//! | [`drive`] | 车辆行驶定位 vehicle positioning |
+//! | [`maxrange`] | 传感器探测 sensor detection |
+//! | [`collision`] | 车身碰撞探测 body collision |
+//! | [`antenna`] | 虚拟触角探测 virtual antennae |
+//! | [`tentacle`] | 转弯路径预测 turn-path prediction |
+//! | [`action`] | 行动决策 decision |
+//! | [`drawbot`] | 绘图 drawing |
+//!
+//! Around them: [`geom`] (poses, the patent's similarity transform),
+//! [`map`] (occupancy grid + distance field), [`params`] (defaults,
+//! validation, scenarios), [`sim`] (the loop), [`algorithms`].
+//! With the `std` feature, [`io`] reads and writes map files.
+//!
+//! Frames: world X right, Y up, heading θ from +X in (−π, π]; image row 0
+//! is the top of the map. Float maths go through `libm` everywhere, so a
+//! scenario gives the same trace bit for bit natively, on a microcontroller
+//! and in wasm.
+//!
+//! ```
+//! use bug_core::prelude::*;
+//!
+//! let map = OccupancyGrid::new(640, 400, 1.0, Vector::zeros()).unwrap();
+//! let mut params = Params::default();
+//! params.step = 1.0;
+//! let start = Pose::new(100.0, 200.0, 0.0);
+//! let scenario = Scenario::with_walk(map, start, params, AlgorithmKind::GoToGoal).unwrap();
+//! let report = Simulation::new(scenario).unwrap().run();
+//! assert_eq!(report.outcome, Outcome::Goal);
+//! assert!((report.path_length - 280.0).abs() < 1.0);
+//! ```
+#![no_std]
+#![deny(unsafe_code)]
+#![warn(missing_docs, missing_debug_implementations)]
+
+extern crate alloc;
+#[cfg(feature = "std")]
+extern crate std;
+
+pub mod action;
+pub mod algorithms;
+pub mod antenna;
+pub mod collision;
+pub mod drawbot;
+pub mod drive;
+pub mod geom;
+#[cfg(feature = "std")]
+pub mod io;
+pub mod map;
+pub mod maxrange;
+pub mod params;
+pub mod sim;
+pub mod tentacle;
+
+/// The types most users need.
+pub mod prelude {
+    pub use crate::action::{Algorithm, Decision, Event, Mode, Needs, Outcome, Perception};
+    pub use crate::drawbot::Frame;
+    pub use crate::drive::Motion;
+    pub use crate::geom::{Point, Pose, Side, SimilarityTransform, Vector};
+    pub use crate::map::OccupancyGrid;
+    pub use crate::maxrange::{Scan, SensorSpec};
+    pub use crate::params::{AlgorithmKind, ParamError, Params, Scenario};
+    pub use crate::sim::{Pilot, Report, Simulation, Trace};
+}
