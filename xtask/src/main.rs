@@ -1,1 +1,31 @@
-fn main() {}
+//! Build tasks for bugsim, run as `cargo xtask <task>`.
+
+mod maps;
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+
+fn workspace_root() -> PathBuf {
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(PathBuf::from).unwrap_or(here)
+}
+
+fn main() -> std::process::ExitCode {
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("xtask: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run() -> Result<()> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match args.first().map(String::as_str) {
+        Some("gen-maps") => maps::generate(&workspace_root().join("maps")),
+        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps)"),
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps)"),
+    }
+}

@@ -160,9 +160,18 @@ mod tests {
     fn flags_follow_points_inside_and_outside() {
         let body = Body::new(30.0, 24.0);
         let antennae = [
-            Antenna { name: "Dscs", shape: AntennaShape::FrontHalfDisc { radius: 24.0 } },
-            Antenna { name: "Dscb", shape: AntennaShape::FrontHalfDisc { radius: 26.0 } },
-            Antenna { name: "rect", shape: AntennaShape::front_rectangle(80.0, 52.0) },
+            Antenna {
+                name: "Dscs",
+                shape: AntennaShape::FrontHalfDisc { radius: 24.0 },
+            },
+            Antenna {
+                name: "Dscb",
+                shape: AntennaShape::FrontHalfDisc { radius: 26.0 },
+            },
+            Antenna {
+                name: "rect",
+                shape: AntennaShape::front_rectangle(80.0, 52.0),
+            },
         ];
         let pose = Pose::new(100.0, 100.0, PI / 2.0); // heading +Y
         // 25 ahead: outside Dscs (24), inside Dscb (26) and the rectangle.

@@ -166,7 +166,11 @@ mod tests {
         // rotated diagonal direction.
         let map = map_with_cell(60, 49);
         let body = Body::new(30.0, 24.0);
-        assert!(!body_collides(&Pose::new(30.0, 50.0, 0.78539816), &body, &map));
+        assert!(!body_collides(
+            &Pose::new(30.0, 50.0, core::f64::consts::FRAC_PI_4),
+            &body,
+            &map
+        ));
         assert!(body_collides(&Pose::new(48.5, 50.5, 0.0), &body, &map));
     }
 

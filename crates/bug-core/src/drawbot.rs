@@ -100,7 +100,12 @@ pub fn draw(input: &DrawInput<'_>) -> Frame {
         .enumerate()
         .map(|(i, a)| AntennaOutline {
             name: String::from(a.name),
-            polygon: a.shape.outline_local().into_iter().map(|p| input.pose.to_world(p)).collect(),
+            polygon: a
+                .shape
+                .outline_local()
+                .into_iter()
+                .map(|p| input.pose.to_world(p))
+                .collect(),
             hit: input.readings.get(i).is_some_and(|r| r.hit),
         })
         .collect();

@@ -61,9 +61,16 @@ pub struct DriveOutcome {
 pub fn drive(pose: &Pose, motion: Motion, limits: DriveLimits) -> DriveOutcome {
     let clamp = |v: f64, max: f64| if v.is_finite() { v.clamp(0.0, max) } else { 0.0 };
     match motion {
-        Motion::Stop => DriveOutcome { pose: *pose, travelled: 0.0 },
+        Motion::Stop => DriveOutcome {
+            pose: *pose,
+            travelled: 0.0,
+        },
         Motion::Turn { angle } => {
-            let a = if angle.is_finite() { angle.clamp(-limits.max_turn, limits.max_turn) } else { 0.0 };
+            let a = if angle.is_finite() {
+                angle.clamp(-limits.max_turn, limits.max_turn)
+            } else {
+                0.0
+            };
             DriveOutcome {
                 pose: Pose::new(pose.x, pose.y, pose.theta + a),
                 travelled: 0.0,
@@ -80,7 +87,10 @@ pub fn drive(pose: &Pose, motion: Motion, limits: DriveLimits) -> DriveOutcome {
         Motion::Arc { side, radius, distance } => {
             let d = clamp(distance, limits.step);
             if !(radius.is_finite() && radius > 0.0) {
-                return DriveOutcome { pose: *pose, travelled: 0.0 };
+                return DriveOutcome {
+                    pose: *pose,
+                    travelled: 0.0,
+                };
             }
             // Signed curvature κ = ±1/r; heading turns by φ = κ·d and the
             // position follows the circle: Δx = (sin(θ+φ) − sin θ)/κ,
@@ -102,11 +112,18 @@ mod tests {
     use super::*;
     use core::f64::consts::PI;
 
-    const LIMITS: DriveLimits = DriveLimits { step: 1.0, max_turn: 0.1 };
+    const LIMITS: DriveLimits = DriveLimits {
+        step: 1.0,
+        max_turn: 0.1,
+    };
 
     #[test]
     fn straight_step_moves_along_heading_by_at_most_one_step() {
-        let p = drive(&Pose::new(0.0, 0.0, PI / 2.0), Motion::Straight { distance: 5.0 }, LIMITS);
+        let p = drive(
+            &Pose::new(0.0, 0.0, PI / 2.0),
+            Motion::Straight { distance: 5.0 },
+            LIMITS,
+        );
         assert!((p.pose.x).abs() < 1e-12 && (p.pose.y - 1.0).abs() < 1e-12);
         assert_eq!(p.travelled, 1.0);
     }
@@ -117,7 +134,11 @@ mod tests {
         // car is at angle 0.1 rad around the centre.
         let p = drive(
             &Pose::new(0.0, 0.0, 0.0),
-            Motion::Arc { side: Side::Left, radius: 10.0, distance: 1.0 },
+            Motion::Arc {
+                side: Side::Left,
+                radius: 10.0,
+                distance: 1.0,
+            },
             LIMITS,
         );
         assert!((p.pose.x - 10.0 * 0.1f64.sin()).abs() < 1e-12);
@@ -125,7 +146,11 @@ mod tests {
         assert!((p.pose.theta - 0.1).abs() < 1e-12);
         let q = drive(
             &Pose::new(0.0, 0.0, 0.0),
-            Motion::Arc { side: Side::Right, radius: 10.0, distance: 1.0 },
+            Motion::Arc {
+                side: Side::Right,
+                radius: 10.0,
+                distance: 1.0,
+            },
             LIMITS,
         );
         assert!((q.pose.y + (10.0 - 10.0 * 0.1f64.cos())).abs() < 1e-12);
@@ -137,7 +162,11 @@ mod tests {
         let p = drive(&Pose::new(3.0, 4.0, 0.0), Motion::Turn { angle: -2.0 }, LIMITS);
         assert_eq!((p.pose.x, p.pose.y, p.travelled), (3.0, 4.0, 0.0));
         assert!((p.pose.theta + 0.1).abs() < 1e-12);
-        let n = drive(&Pose::new(3.0, 4.0, 0.0), Motion::Straight { distance: f64::NAN }, LIMITS);
+        let n = drive(
+            &Pose::new(3.0, 4.0, 0.0),
+            Motion::Straight { distance: f64::NAN },
+            LIMITS,
+        );
         assert_eq!(n.pose, Pose::new(3.0, 4.0, 0.0));
     }
 }

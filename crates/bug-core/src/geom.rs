@@ -83,10 +83,7 @@ impl Pose {
     /// Maps a point given in the car frame (x forward, y left) to the world.
     pub fn to_world(&self, local: Point) -> Point {
         let (s, c) = (libm::sin(self.theta), libm::cos(self.theta));
-        Point::new(
-            self.x + c * local.x - s * local.y,
-            self.y + s * local.x + c * local.y,
-        )
+        Point::new(self.x + c * local.x - s * local.y, self.y + s * local.x + c * local.y)
     }
 
     /// Maps a world point into the car frame (x forward, y left).

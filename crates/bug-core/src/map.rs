@@ -117,10 +117,7 @@ impl OccupancyGrid {
             }
             cells.extend(text.chars().map(|c| c == '#'));
         }
-        let (w, h) = (
-            u32::try_from(width).unwrap_or(0),
-            u32::try_from(height).unwrap_or(0),
-        );
+        let (w, h) = (u32::try_from(width).unwrap_or(0), u32::try_from(height).unwrap_or(0));
         Self::from_cells(w, h, 1.0, Vector::zeros(), cells)
     }
 
@@ -399,13 +396,13 @@ impl Scratch {
             z[k + 1] = FAR;
         }
         k = 0;
-        for q in 0..n {
+        for (q, out) in d.iter_mut().enumerate().take(n) {
             while z[k + 1] < q as f64 {
                 k += 1;
             }
             let p = v[k];
             let dq = q as f64 - p as f64;
-            d[q] = dq * dq + f[p];
+            *out = dq * dq + f[p];
         }
     }
 }

@@ -56,7 +56,11 @@ impl SensorSpec {
 
     /// Angle of the first ray relative to the heading.
     pub fn angle_min(&self) -> f64 {
-        if self.fov >= 2.0 * PI - 1e-9 { -PI } else { -self.fov / 2.0 }
+        if self.fov >= 2.0 * PI - 1e-9 {
+            -PI
+        } else {
+            -self.fov / 2.0
+        }
     }
 }
 

@@ -325,7 +325,12 @@ impl Params {
         }
         non_negative("range_noise", self.range_noise)?;
         non_negative("leave_margin", self.leave_margin)?;
-        rule("fov_deg", self.fov_deg, self.fov_deg <= 360.0, "must lie in (0, 360] degrees")?;
+        rule(
+            "fov_deg",
+            self.fov_deg,
+            self.fov_deg <= 360.0,
+            "must lie in (0, 360] degrees",
+        )?;
         rule(
             "sensor_resolution_deg",
             self.sensor_resolution_deg,
@@ -352,26 +357,66 @@ impl Params {
             self.tentacle_spacing <= self.tentacle_length,
             "must not exceed tentacle_length",
         )?;
-        rule("max_steps", self.max_steps as f64, self.max_steps >= 1, "must be at least 1")?;
-        rule("stuck_steps", self.stuck_steps as f64, self.stuck_steps >= 1, "must be at least 1")?;
-        rule("trace_every", self.trace_every as f64, self.trace_every >= 1, "must be at least 1")?;
+        rule(
+            "max_steps",
+            self.max_steps as f64,
+            self.max_steps >= 1,
+            "must be at least 1",
+        )?;
+        rule(
+            "stuck_steps",
+            self.stuck_steps as f64,
+            self.stuck_steps >= 1,
+            "must be at least 1",
+        )?;
+        rule(
+            "trace_every",
+            self.trace_every as f64,
+            self.trace_every >= 1,
+            "must be at least 1",
+        )?;
         // The patent's nesting: the small arc reaches past the body's front,
         // small arc < large arc < rectangle length, the rectangle contains both
         // arcs, and every antenna lies inside the sensor range.
         let half_length = self.car_length / 2.0;
         nested("car_length / 2", half_length, "small_arc_radius", self.small_arc_radius)?;
-        nested("small_arc_radius", self.small_arc_radius, "large_arc_radius", self.large_arc_radius)?;
-        nested("large_arc_radius", self.large_arc_radius, "rect_length", self.rect_length)?;
+        nested(
+            "small_arc_radius",
+            self.small_arc_radius,
+            "large_arc_radius",
+            self.large_arc_radius,
+        )?;
+        nested(
+            "large_arc_radius",
+            self.large_arc_radius,
+            "rect_length",
+            self.rect_length,
+        )?;
         rule(
             "rect_width",
             self.rect_width,
             self.rect_width >= 2.0 * self.large_arc_radius,
             "must be at least the large-arc diameter (the rectangle contains both arcs)",
         )?;
-        nested("rect_length", self.rect_length, "sensor_range", self.sensor_range + f64::EPSILON)?;
+        nested(
+            "rect_length",
+            self.rect_length,
+            "sensor_range",
+            self.sensor_range + f64::EPSILON,
+        )?;
         nested("car_width", self.car_width, "small_rect_width", self.small_rect_width)?;
-        nested("small_rect_width", self.small_rect_width, "large_rect_width", self.large_rect_width)?;
-        nested("car_length / 2", half_length, "rect_antenna_length", self.rect_antenna_length)?;
+        nested(
+            "small_rect_width",
+            self.small_rect_width,
+            "large_rect_width",
+            self.large_rect_width,
+        )?;
+        nested(
+            "car_length / 2",
+            half_length,
+            "rect_antenna_length",
+            self.rect_antenna_length,
+        )?;
         nested(
             "rect_antenna_length",
             self.rect_antenna_length,
@@ -426,7 +471,9 @@ impl Params {
             }
             _ => {
                 let v = number()?;
-                *self.float_mut(field).ok_or_else(|| ParamError::UnknownName(name.to_string()))? = v;
+                *self
+                    .float_mut(field)
+                    .ok_or_else(|| ParamError::UnknownName(name.to_string()))? = v;
             }
         }
         Ok(())
@@ -581,6 +628,7 @@ impl Scenario {
 }
 
 #[cfg(test)]
+#[allow(clippy::field_reassign_with_default)]
 mod tests {
     use super::*;
     use crate::geom::Vector;
@@ -595,9 +643,15 @@ mod tests {
         let p = Params::default();
         assert_eq!((p.walk_distance, p.car_length, p.car_width), (280.0, 30.0, 24.0));
         assert_eq!((p.sensor_range, p.fov_deg, p.step), (150.0, 180.0, 0.02));
-        assert_eq!((p.large_arc_radius, p.small_arc_radius, p.rect_length, p.rect_width), (26.0, 24.0, 80.0, 52.0));
+        assert_eq!(
+            (p.large_arc_radius, p.small_arc_radius, p.rect_length, p.rect_width),
+            (26.0, 24.0, 80.0, 52.0)
+        );
         assert_eq!((p.rho, p.min_turn_radius), (1.3, 60.0));
-        assert_eq!((p.large_rect_width, p.small_rect_width, p.rect_antenna_length), (38.0, 32.0, 65.0));
+        assert_eq!(
+            (p.large_rect_width, p.small_rect_width, p.rect_antenna_length),
+            (38.0, 32.0, 65.0)
+        );
         p.validate().expect("defaults are valid");
     }
 
@@ -665,11 +719,32 @@ mod tests {
         let mut map = OccupancyGrid::new(200, 100, 1.0, Vector::zeros()).expect("map");
         map.edit(|e| e.fill_rect(90, 0, 110, 99, true));
         let p = Params::default();
-        let inside = Scenario::new(map.clone(), Pose::new(100.0, 50.0, 0.0), Point::new(20.0, 50.0), p.clone(), AlgorithmKind::GoToGoal);
-        assert_eq!(format!("{}", inside.validate().expect_err("start")), "start (100.00, 50.00) is inside an obstacle or outside the map");
-        let goal = Scenario::new(map.clone(), Pose::new(30.0, 50.0, 0.0), Point::new(100.0, 50.0), p.clone(), AlgorithmKind::GoToGoal);
-        assert_eq!(format!("{}", goal.validate().expect_err("goal")), "goal (100.00, 50.00) is inside an obstacle or outside the map");
+        let inside = Scenario::new(
+            map.clone(),
+            Pose::new(100.0, 50.0, 0.0),
+            Point::new(20.0, 50.0),
+            p.clone(),
+            AlgorithmKind::GoToGoal,
+        );
+        assert_eq!(
+            format!("{}", inside.validate().expect_err("start")),
+            "start (100.00, 50.00) is inside an obstacle or outside the map"
+        );
+        let goal = Scenario::new(
+            map.clone(),
+            Pose::new(30.0, 50.0, 0.0),
+            Point::new(100.0, 50.0),
+            p.clone(),
+            AlgorithmKind::GoToGoal,
+        );
+        assert_eq!(
+            format!("{}", goal.validate().expect_err("goal")),
+            "goal (100.00, 50.00) is inside an obstacle or outside the map"
+        );
         let walk = Scenario::with_walk(map, Pose::new(30.0, 50.0, 0.0), p, AlgorithmKind::GoToGoal).expect_err("walk");
-        assert_eq!(format!("{walk}"), "walk_distance = 280 leaves the map: the goal (310.00, 50.00) is outside it");
+        assert_eq!(
+            format!("{walk}"),
+            "walk_distance = 280 leaves the map: the goal (310.00, 50.00) is outside it"
+        );
     }
 }

@@ -304,7 +304,7 @@ impl Simulation {
             self.trail.push(self.pose.position());
         }
         if let Some(t) = self.trace.as_mut()
-            && self.steps % p.trace_every == 0
+            && self.steps.is_multiple_of(p.trace_every)
         {
             t.rows.push(TraceRow {
                 step: self.steps,

@@ -87,7 +87,13 @@ impl TentacleSet {
 
     /// The set described by a run's parameters.
     pub fn from_params(p: &Params) -> Self {
-        Self::new(p.min_turn_radius, p.rho, p.tentacles_per_side, p.tentacle_length, p.tentacle_spacing)
+        Self::new(
+            p.min_turn_radius,
+            p.rho,
+            p.tentacles_per_side,
+            p.tentacle_length,
+            p.tentacle_spacing,
+        )
     }
 
     /// Index of tentacle `k` (0 = tightest) on `side`.
@@ -132,7 +138,11 @@ pub fn predict(
     set.tentacles
         .iter()
         .map(|t| {
-            let mut clear = if antenna_holds_at(&Pose::new(0.0, 0.0, 0.0)) { None } else { Some(0.0) };
+            let mut clear = if antenna_holds_at(&Pose::new(0.0, 0.0, 0.0)) {
+                None
+            } else {
+                Some(0.0)
+            };
             let mut free = set.length;
             for (i, s) in t.samples.iter().enumerate() {
                 let arc = set.spacing * (i + 1) as f64;
@@ -206,7 +216,13 @@ mod tests {
         let body = Body::new(30.0, 24.0);
         let set = TentacleSet::new(60.0, 1.3, 1, 60.0, 1.0);
         let antenna = AntennaShape::front_rectangle(65.0, 32.0);
-        let p = predict(&Pose::new(0.0, 0.0, 0.0), &[Point::new(40.0, 0.0)], &set, &antenna, &body);
+        let p = predict(
+            &Pose::new(0.0, 0.0, 0.0),
+            &[Point::new(40.0, 0.0)],
+            &set,
+            &antenna,
+            &body,
+        );
         // Hand computation for the left tentacle, radius 60: find the first
         // arc length s (step 1) at which the point (40, 0) is inside the
         // body at pose_at(s); the antenna holds it at s = 0.
@@ -234,7 +250,7 @@ mod tests {
             let (dx, dy) = (40.0 - cx, 0.0 - cy);
             let lx = phi.cos() * dx + phi.sin() * dy;
             let ly = -phi.sin() * dx + phi.cos() * dy;
-            if !(lx >= 0.0 && lx <= 65.0 && ly.abs() <= 16.0) {
+            if !((0.0..=65.0).contains(&lx) && ly.abs() <= 16.0) {
                 clear = Some(s);
                 break;
             }

@@ -1,67 +1,25 @@
-//! Map files (feature `std`): images through the `image` crate.
+//! Image maps: PNG, JPEG, BMP and PNM through the `image` crate.
 //!
-//! Entry points: [`load_image_map`], [`load_image_map_bytes`],
-//! [`save_image_map`], [`MAX_IMAGE_SIDE`]. Grey < 128 is an obstacle
-//! (colour images are converted to luma first; transparent pixels count as
-//! free). Images larger than [`MAX_IMAGE_SIDE`] on a side are refused from
-//! their header, before any pixel is decoded.
+//! Grey < 128 is an obstacle (colour is converted to Rec. 601 luma first;
+//! transparent pixels count as free). Images larger than [`MAX_IMAGE_SIDE`]
+//! on a side are refused from their header, before any pixel is decoded.
 
+use alloc::string::ToString;
+use alloc::vec::Vec;
 use std::io::Cursor;
 use std::path::Path;
-use std::string::{String, ToString};
-use std::vec::Vec;
 
 use image::{GrayImage, ImageReader, Luma};
 
+use super::IoError;
 use crate::geom::Vector;
-use crate::map::{MapError, OccupancyGrid};
+use crate::map::OccupancyGrid;
 
 /// Largest accepted image side, in pixels (8192 × 8192 by default).
 pub const MAX_IMAGE_SIDE: u32 = 8192;
 
 /// Grey levels below this are obstacles.
 pub const OBSTACLE_THRESHOLD: u8 = 128;
-
-/// Errors reading or writing a map file.
-#[derive(Debug, thiserror::Error)]
-pub enum IoError {
-    /// The file could not be read or written.
-    #[error("{path}: {message}")]
-    File {
-        /// The path.
-        path: String,
-        /// What went wrong.
-        message: String,
-    },
-    /// The image format is unknown or the data is corrupt.
-    #[error("{path}: not a readable image ({message})")]
-    BadImage {
-        /// The path (or `<bytes>`).
-        path: String,
-        /// The decoder's message.
-        message: String,
-    },
-    /// The image is larger than the limit.
-    #[error("{path}: image is {width} x {height}, larger than the limit {limit} x {limit}")]
-    TooLarge {
-        /// The path.
-        path: String,
-        /// Its width.
-        width: u32,
-        /// Its height.
-        height: u32,
-        /// The limit.
-        limit: u32,
-    },
-    /// The decoded grid is invalid.
-    #[error("{path}: {source}")]
-    Map {
-        /// The path.
-        path: String,
-        /// The map error.
-        source: MapError,
-    },
-}
 
 /// Loads an image file as a map with cell size 1 and origin (0, 0).
 pub fn load_image_map(path: &Path) -> Result<OccupancyGrid, IoError> {
@@ -75,11 +33,13 @@ pub fn load_image_map(path: &Path) -> Result<OccupancyGrid, IoError> {
 
 /// Decodes image bytes as a map; `name` labels errors, `limit` caps each side.
 pub fn load_image_map_bytes(bytes: &[u8], name: &str, limit: u32) -> Result<OccupancyGrid, IoError> {
-    let bad = |e: &dyn std::fmt::Display| IoError::BadImage {
+    let bad = |e: &dyn core::fmt::Display| IoError::BadImage {
         path: name.to_string(),
         message: e.to_string(),
     };
-    let reader = ImageReader::new(Cursor::new(bytes)).with_guessed_format().map_err(|e| bad(&e))?;
+    let reader = ImageReader::new(Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| bad(&e))?;
     if reader.format().is_none() {
         return Err(bad(&"unknown format"));
     }
