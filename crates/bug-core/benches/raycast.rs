@@ -1,1 +1,70 @@
-fn main() {}
+//! Ray casting throughput on maps/default.png: 180-ray scans of range 150
+//! from random free poses, with the distance-field path and the exact DDA.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use bug_core::geom::{Point, Pose, heading_vector};
+use bug_core::io::load_image_map;
+use bug_core::maxrange::{cast_ray_dda, cast_ray_marching};
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+
+/// Deterministic free poses (a small LCG; the bench needs no RNG crate).
+fn free_poses(map: &bug_core::map::OccupancyGrid, n: usize) -> Vec<Pose> {
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut poses = Vec::with_capacity(n);
+    while poses.len() < n {
+        let p = Point::new(next() * map.world_width(), next() * map.world_height());
+        if !map.is_occupied_at(p) {
+            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * 6.283));
+        }
+    }
+    poses
+}
+
+fn bench(c: &mut Criterion) {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../maps/default.png");
+    let map = load_image_map(&path).expect("maps/default.png");
+    let poses = free_poses(&map, 256);
+    let rays: Vec<(Point, bug_core::geom::Vector)> = poses
+        .iter()
+        .flat_map(|p| {
+            (0..180).map(move |k| {
+                (
+                    p.position(),
+                    heading_vector(p.theta + (f64::from(k) - 89.5).to_radians()),
+                )
+            })
+        })
+        .collect();
+    let mut group = c.benchmark_group("raycast");
+    group.throughput(Throughput::Elements(rays.len() as u64));
+    group.bench_function("distance_field_180x256", |b| {
+        b.iter(|| {
+            let mut sum = 0.0;
+            for &(o, d) in &rays {
+                sum += cast_ray_marching(&map, o, d, 150.0).distance;
+            }
+            black_box(sum)
+        })
+    });
+    group.bench_function("dda_180x256", |b| {
+        b.iter(|| {
+            let mut sum = 0.0;
+            for &(o, d) in &rays {
+                sum += cast_ray_dda(&map, o, d, 150.0).distance;
+            }
+            black_box(sum)
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

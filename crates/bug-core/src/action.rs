@@ -6,6 +6,7 @@
 //! machine with a pure `decide`: the same perceptions in the same order give
 //! the same decisions, on every target.
 
+use alloc::boxed::Box;
 use alloc::vec::Vec;
 
 use crate::antenna::{Antenna, AntennaReading};
@@ -184,8 +185,29 @@ impl Decision {
     }
 }
 
+/// Cloning a boxed algorithm, implemented for every `Algorithm + Clone`, so
+/// a whole [`crate::sim::Simulation`] can be snapshotted (GUI step-back,
+/// benchmarks).
+pub trait AlgorithmClone {
+    /// A boxed copy of this algorithm in its current state.
+    fn clone_box(&self) -> Box<dyn Algorithm>;
+}
+
+impl<T: Algorithm + Clone + 'static> AlgorithmClone for T {
+    fn clone_box(&self) -> Box<dyn Algorithm> {
+        Box::new(self.clone())
+    }
+}
+
+impl Clone for Box<dyn Algorithm> {
+    fn clone(&self) -> Self {
+        self.clone_box()
+    }
+}
+
 /// A Bug-family algorithm: a state machine fed one perception per cycle.
-pub trait Algorithm: core::fmt::Debug + Send {
+/// Implementors derive `Clone` (see [`AlgorithmClone`]).
+pub trait Algorithm: AlgorithmClone + core::fmt::Debug + Send {
     /// The CLI name (`polyline-bug`, ...).
     fn name(&self) -> &'static str;
     /// The antennae whose readings `decide` receives, in order.

@@ -29,7 +29,7 @@ use crate::tentacle::{TentaclePrediction, TentacleSet, predict};
 
 /// The decision half of the loop: antenna → tentacle → action, fed with a
 /// pose and a scan from anywhere (simulation or a real sensor).
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Pilot {
     algorithm: Box<dyn Algorithm>,
     params: Params,
@@ -182,8 +182,8 @@ pub struct Report {
     pub final_pose: [f64; 3],
 }
 
-/// A running simulation of one scenario.
-#[derive(Debug)]
+/// A running simulation of one scenario. Cloning snapshots it exactly.
+#[derive(Debug, Clone)]
 pub struct Simulation {
     scenario: Scenario,
     pilot: Pilot,
