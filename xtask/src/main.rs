@@ -1,5 +1,6 @@
 //! Build tasks for bugsim, run as `cargo xtask <task>`.
 
+mod ci;
 mod maps;
 
 use std::path::PathBuf;
@@ -25,6 +26,7 @@ fn run() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     match args.first().map(String::as_str) {
         Some("gen-maps") => maps::generate(&workspace_root().join("maps")),
+        Some("ci") => ci::run(),
         Some(other) => bail!("unknown task '{other}' (tasks: gen-maps)"),
         None => bail!("usage: cargo xtask <task> (tasks: gen-maps)"),
     }
