@@ -55,6 +55,7 @@ pub mod geom;
 #[cfg(feature = "std")]
 pub mod io;
 pub mod map;
+pub mod mapping;
 pub mod maxrange;
 pub mod params;
 pub mod sim;
