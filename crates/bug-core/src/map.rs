@@ -60,6 +60,10 @@ pub struct OccupancyGrid {
     /// Euclidean distance, in cells, from each cell centre to the nearest
     /// obstacle cell centre (the border ring included).
     distance: Vec<f32>,
+    /// Distance, in cells, from each cell's square to the nearest obstacle
+    /// square: the centre distance to the obstacles grown by one cell in
+    /// all eight directions. The ray marcher's safe step.
+    square_clearance: Vec<f32>,
 }
 
 impl OccupancyGrid {
@@ -95,6 +99,7 @@ impl OccupancyGrid {
             origin,
             occupied,
             distance: Vec::new(),
+            square_clearance: Vec::new(),
         };
         grid.recompute_distance();
         Ok(grid)
@@ -207,6 +212,19 @@ impl OccupancyGrid {
         self.distance[index]
     }
 
+    /// The whole distance field, row-major like [`OccupancyGrid::cells`], in
+    /// cells.
+    pub fn distances(&self) -> &[f32] {
+        &self.distance
+    }
+
+    /// Distance in cells from each cell's square to the nearest obstacle
+    /// square (0 next to or on an obstacle), row-major: a step that any ray
+    /// leaving this cell may take without meeting an obstacle.
+    pub fn square_clearances(&self) -> &[f32] {
+        &self.square_clearance
+    }
+
     /// Distance in world units from the centre of the cell holding `p` to the
     /// nearest obstacle cell centre; 0 outside the map or on an obstacle.
     pub fn clearance_at(&self, p: Point) -> f64 {
@@ -243,6 +261,8 @@ impl OccupancyGrid {
 
     fn recompute_distance(&mut self) {
         self.distance = euclidean_distance_transform(self.width, self.height, &self.occupied);
+        let grown = grow_by_one_cell(self.width, self.height, &self.occupied);
+        self.square_clearance = euclidean_distance_transform(self.width, self.height, &grown);
     }
 }
 
@@ -313,6 +333,21 @@ fn cell_count(width: u32, height: u32) -> Result<usize, MapError> {
         return Err(bad);
     }
     (width as usize).checked_mul(height as usize).ok_or(bad)
+}
+
+/// The obstacles grown by one cell in all eight directions; the cells next
+/// to the border count as grown from the border ring.
+fn grow_by_one_cell(width: u32, height: u32, occupied: &[bool]) -> Vec<bool> {
+    let (w, h) = (width as i64, height as i64);
+    let occ = |c: i64, r: i64| c < 0 || r < 0 || c >= w || r >= h || occupied[(r * w + c) as usize];
+    let mut out = Vec::with_capacity(occupied.len());
+    for r in 0..h {
+        for c in 0..w {
+            let near = (-1..=1).any(|dr| (-1..=1).any(|dc| occ(c + dc, r + dr)));
+            out.push(near);
+        }
+    }
+    out
 }
 
 const FAR: f64 = 1e20;
@@ -445,6 +480,38 @@ mod tests {
                 }
                 let i = g.index(col, row).expect("inside");
                 assert!((f64::from(g.distance_cells(i)) - best).abs() < 1e-5, "({col},{row})");
+            }
+        }
+    }
+
+    #[test]
+    fn square_clearance_is_the_distance_between_cell_squares() {
+        let g = OccupancyGrid::from_text(&[
+            "............",
+            "....#.......",
+            "............",
+            "............",
+            ".........#..",
+            "............",
+            "............",
+        ])
+        .expect("map");
+        for row in 0..7i64 {
+            for col in 0..12i64 {
+                // Brute force over obstacle cells and the border ring: the
+                // gap between two unit squares whose centres are (a, b) apart.
+                let mut best = f64::INFINITY;
+                for r in -1..=7i64 {
+                    for c in -1..=12i64 {
+                        if g.is_occupied(c, r) {
+                            let a = ((c - col).abs() - 1).max(0) as f64;
+                            let b = ((r - row).abs() - 1).max(0) as f64;
+                            best = best.min((a * a + b * b).sqrt());
+                        }
+                    }
+                }
+                let i = g.index(col, row).expect("inside");
+                assert!((f64::from(g.square_clearances()[i]) - best).abs() < 1e-5, "({col},{row})");
             }
         }
     }

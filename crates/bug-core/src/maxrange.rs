@@ -156,56 +156,32 @@ impl RangeNoise {
 }
 
 /// Ray state in grid units (cell side 1, v up, j counted from the bottom).
+/// The parameter t at which the ray leaves a cell is always computed from
+/// the origin, (boundary − u0)·(1/dx), never accumulated, so both casters
+/// get the same bits for the same cell.
 struct GridRay {
     u0: f64,
     v0: f64,
     dx: f64,
     dy: f64,
+    inv_dx: f64,
+    inv_dy: f64,
     t_max: f64,
 }
 
 impl GridRay {
     fn new(map: &OccupancyGrid, origin: Point, dir: Vector, max_range: f64) -> Self {
         let s = map.cell_size();
+        let inv = |d: f64| if d == 0.0 { 0.0 } else { 1.0 / d };
         Self {
             u0: (origin.x - map.origin().x) / s,
             v0: (origin.y - map.origin().y) / s,
             dx: dir.x,
             dy: dir.y,
+            inv_dx: inv(dir.x),
+            inv_dy: inv(dir.y),
             t_max: max_range / s,
         }
-    }
-
-    /// Ray parameter at which the ray leaves column `i` (resp. row `j`).
-    fn exit_x(&self, i: i64) -> f64 {
-        if self.dx > 0.0 {
-            ((i + 1) as f64 - self.u0) / self.dx
-        } else if self.dx < 0.0 {
-            (i as f64 - self.u0) / self.dx
-        } else {
-            f64::INFINITY
-        }
-    }
-
-    fn exit_y(&self, j: i64) -> f64 {
-        if self.dy > 0.0 {
-            ((j + 1) as f64 - self.v0) / self.dy
-        } else if self.dy < 0.0 {
-            (j as f64 - self.v0) / self.dy
-        } else {
-            f64::INFINITY
-        }
-    }
-}
-
-fn occupied_ij(map: &OccupancyGrid, i: i64, j: i64) -> bool {
-    map.is_occupied(i, i64::from(map.height()) - 1 - j)
-}
-
-fn hit(map: &OccupancyGrid, i: i64, j: i64, t: f64) -> RayHit {
-    RayHit {
-        distance: t.max(0.0) * map.cell_size(),
-        cell: Some((i, i64::from(map.height()) - 1 - j)),
     }
 }
 
@@ -216,51 +192,95 @@ fn miss(max_range: f64) -> RayHit {
     }
 }
 
-/// Walks cells from (i, j) at parameter `t` until an obstacle or the range;
-/// `jumps` lets the walk leap ahead on the distance field when far from
-/// everything.
-fn walk(map: &OccupancyGrid, ray: &GridRay, mut i: i64, mut j: i64, max_range: f64, jumps: bool) -> RayHit {
-    let (step_i, step_j) = (if ray.dx > 0.0 { 1 } else { -1 }, if ray.dy > 0.0 { 1 } else { -1 });
+/// Walks cells from (col, row) until an obstacle or the range; with `jumps`
+/// the walk leaps ahead on the distance field when far from everything.
+fn walk(map: &OccupancyGrid, ray: &GridRay, mut col: i64, mut row: i64, max_range: f64, jumps: bool) -> RayHit {
+    let (w, h) = (i64::from(map.width()), i64::from(map.height()));
+    let (cells, clear) = (map.cells(), map.square_clearances());
+    let step_col = if ray.dx > 0.0 { 1 } else { -1 };
+    // Rows grow downward while v grows upward.
+    let step_row = if ray.dy > 0.0 { -1 } else { 1 };
+    let off_x = if ray.dx > 0.0 { 1 } else { 0 };
+    let off_y = if ray.dy > 0.0 { 1 } else { 0 };
+    let exit = |col: i64, row: i64| {
+        let tx = if ray.dx == 0.0 {
+            f64::INFINITY
+        } else {
+            ((col + off_x) as f64 - ray.u0) * ray.inv_dx
+        };
+        let ty = if ray.dy == 0.0 {
+            f64::INFINITY
+        } else {
+            // j = h − 1 − row counts cells from the bottom.
+            ((h - 1 - row + off_y) as f64 - ray.v0) * ray.inv_dy
+        };
+        (tx, ty)
+    };
+    // The start cell is free (checked by `cast`) and inside the grid.
+    let mut idx = (row * w + col) as usize;
+    let mut t_here = 0.0;
     loop {
-        let (tx, ty) = (ray.exit_x(i), ray.exit_y(j));
+        if jumps {
+            // Every point of this cell is at least the square clearance from
+            // every obstacle square; leap a hundredth of a cell short of
+            // that (far more than the landing point's rounding error) and
+            // keep leaping while the field allows.
+            let safe = f64::from(clear[idx]) - 0.01;
+            if safe >= 1.0 {
+                t_here += safe;
+                if t_here > ray.t_max {
+                    return miss(max_range);
+                }
+                col = floor_i64(ray.u0 + t_here * ray.dx);
+                row = h - 1 - floor_i64(ray.v0 + t_here * ray.dy);
+                idx = (row * w + col) as usize;
+                continue;
+            }
+        }
+        let (tx, ty) = exit(col, row);
         let t = tx.min(ty);
         if t > ray.t_max {
             return miss(max_range);
         }
         if tx < ty {
-            i += step_i;
+            col += step_col;
         } else {
-            j += step_j;
+            row += step_row;
         }
-        if occupied_ij(map, i, j) {
-            return hit(map, i, j, t);
+        if col < 0 || row < 0 || col >= w || row >= h {
+            return hit(map, col, row, t);
         }
-        if jumps {
-            let row = i64::from(map.height()) - 1 - j;
-            if let Some(idx) = map.index(i, row) {
-                // Any point of this cell is at least d − √2 from every
-                // obstacle square; jump half a cell short of that.
-                let safe = f64::from(map.distance_cells(idx)) - core::f64::consts::SQRT_2 - 0.5;
-                if safe >= 1.0 {
-                    let tj = t + safe;
-                    if tj > ray.t_max {
-                        return miss(max_range);
-                    }
-                    i = libm::floor(ray.u0 + tj * ray.dx) as i64;
-                    j = libm::floor(ray.v0 + tj * ray.dy) as i64;
-                }
-            }
+        idx = (row * w + col) as usize;
+        if cells[idx] {
+            return hit(map, col, row, t);
         }
+        t_here = t;
+    }
+}
+
+/// ⌊x⌋ as an integer, exact for every finite x in i64 range (and much
+/// cheaper than libm's software floor in the inner loop).
+#[inline]
+fn floor_i64(x: f64) -> i64 {
+    let t = x as i64;
+    if (t as f64) > x { t - 1 } else { t }
+}
+
+fn hit(map: &OccupancyGrid, col: i64, row: i64, t: f64) -> RayHit {
+    RayHit {
+        distance: t.max(0.0) * map.cell_size(),
+        cell: Some((col, row)),
     }
 }
 
 fn cast(map: &OccupancyGrid, origin: Point, dir: Vector, max_range: f64, jumps: bool) -> RayHit {
     let ray = GridRay::new(map, origin, dir, max_range);
-    let (i, j) = (libm::floor(ray.u0) as i64, libm::floor(ray.v0) as i64);
-    if occupied_ij(map, i, j) {
-        return hit(map, i, j, 0.0);
+    let col = floor_i64(ray.u0);
+    let row = i64::from(map.height()) - 1 - floor_i64(ray.v0);
+    if map.is_occupied(col, row) {
+        return hit(map, col, row, 0.0);
     }
-    walk(map, &ray, i, j, max_range, jumps)
+    walk(map, &ray, col, row, max_range, jumps)
 }
 
 /// Exact cell-by-cell ray cast: distance to the first obstacle cell (the map
