@@ -511,7 +511,10 @@ mod tests {
                     }
                 }
                 let i = g.index(col, row).expect("inside");
-                assert!((f64::from(g.square_clearances()[i]) - best).abs() < 1e-5, "({col},{row})");
+                assert!(
+                    (f64::from(g.square_clearances()[i]) - best).abs() < 1e-5,
+                    "({col},{row})"
+                );
             }
         }
     }
