@@ -2,18 +2,26 @@
 //!
 //! Entry points: [`load_map_file`] and [`save_map_file`] choose the format by
 //! extension; [`image_map`] reads and writes pictures (PNG, JPEG, BMP, PGM),
-//! dark = obstacle. Every error is an [`IoError`] naming the file (and the
-//! line, for text formats).
+//! dark = obstacle; [`movingai`] the Moving AI `.map` grids and `.scen`
+//! problem lists; [`ros`] ROS map_server `.yaml` + image maps. Every error is
+//! an [`IoError`] naming the file (and the line, for text formats).
 
 pub mod image_map;
+pub mod movingai;
+pub mod ros;
 
-use alloc::string::String;
+use alloc::string::{String, ToString};
 use std::path::Path;
 
 pub use image_map::{
     MAX_IMAGE_SIDE, OBSTACLE_THRESHOLD, load_image_map, load_image_map_bytes, map_to_image, map_to_png_bytes,
     save_image_map,
 };
+pub use movingai::{
+    ScenEntry, ScenFile, find_scen_map, load_movingai_map, load_scen, movingai_map_string, parse_movingai_map,
+    parse_scen, save_movingai_map, save_scen, scen_string,
+};
+pub use ros::{RosMapMeta, RosMode, load_ros_map, load_ros_map_with_meta, parse_ros_yaml, save_ros_map};
 
 use crate::map::{MapError, OccupancyGrid};
 
@@ -56,16 +64,76 @@ pub enum IoError {
         /// The map error.
         source: MapError,
     },
+    /// A text file (`.map`, `.scen`, `.yaml`) is malformed.
+    #[error("{path}:{line}: {message}")]
+    Parse {
+        /// The path.
+        path: String,
+        /// 1-based line.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A `.scen` problem names a map that is in none of the searched folders.
+    #[error("{path}:{line}: map '{map}' not found (looked in {searched})")]
+    MissingMap {
+        /// The `.scen` file.
+        path: String,
+        /// 1-based line of the problem.
+        line: usize,
+        /// The map field.
+        map: String,
+        /// The folders searched, comma-separated.
+        searched: String,
+    },
 }
 
-/// Loads a map file, choosing the reader by extension: PNG, JPEG, BMP,
-/// PGM/PPM images (any other extension is tried as an image too).
+/// The lower-case extension of `path` (empty when none).
+fn extension(path: &Path) -> String {
+    path.extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+        .unwrap_or_default()
+}
+
+/// Reads a text file, naming it on failure.
+fn read_text(path: &Path) -> Result<String, IoError> {
+    std::fs::read_to_string(path).map_err(|e| IoError::File {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// Writes a file, naming it on failure.
+fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
+    std::fs::write(path, bytes).map_err(|e| IoError::File {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })
+}
+
+/// The first line of a (possibly multi-line) library message.
+fn first_line(s: &str) -> String {
+    s.lines().next().unwrap_or("").to_string()
+}
+
+/// Loads a map file, choosing the reader by extension: `.map` Moving AI,
+/// `.yaml`/`.yml` ROS map_server, anything else an image (PNG, JPEG, BMP,
+/// PGM/PPM).
 pub fn load_map_file(path: &Path) -> Result<OccupancyGrid, IoError> {
-    load_image_map(path)
+    match extension(path).as_str() {
+        "map" => load_movingai_map(path),
+        "yaml" | "yml" => load_ros_map(path),
+        _ => load_image_map(path),
+    }
 }
 
-/// Saves a map file, choosing the writer by extension (images: PNG, BMP,
-/// JPEG, PGM).
+/// Saves a map file, choosing the writer by extension: `.map` Moving AI,
+/// `.yaml`/`.yml` ROS map_server (with a `.pgm` beside it), anything else an
+/// image (PNG, BMP, JPEG, PGM).
 pub fn save_map_file(map: &OccupancyGrid, path: &Path) -> Result<(), IoError> {
-    save_image_map(map, path)
+    match extension(path).as_str() {
+        "map" => save_movingai_map(map, path),
+        "yaml" | "yml" => save_ros_map(map, path),
+        _ => save_image_map(map, path),
+    }
 }
