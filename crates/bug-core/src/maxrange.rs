@@ -302,9 +302,15 @@ pub fn scan(pose: &Pose, spec: &SensorSpec, map: &OccupancyGrid, mut noise: Opti
     let mut ranges = Vec::with_capacity(n);
     let mut points = Vec::with_capacity(n);
     let angle_min = spec.angle_min();
+    // Ray directions by rotating the first one step by step: two libm calls
+    // per scan instead of two per ray; the drift over 7200 rays stays below
+    // 1e-12 rad and is the same on every target (plain IEEE arithmetic).
+    let (s_inc, c_inc) = (libm::sin(spec.resolution), libm::cos(spec.resolution));
+    let mut dir = heading_vector(pose.theta + angle_min);
     for k in 0..n {
-        let a = pose.theta + angle_min + spec.resolution * k as f64;
-        let dir = heading_vector(a);
+        if k > 0 {
+            dir = Vector::new(c_inc * dir.x - s_inc * dir.y, s_inc * dir.x + c_inc * dir.y);
+        }
         let h = cast_ray_marching(map, pose.position(), dir, spec.range);
         let mut r = h.distance;
         if h.cell.is_some() {
@@ -367,7 +373,8 @@ mod tests {
         assert_eq!(spec.ray_count(), 181);
         let s = scan(&Pose::new(20.25, 30.5, 0.0), &spec, &m, None);
         assert_eq!(s.ranges.len(), 181);
-        assert_eq!(s.ranges[90], 49.75);
+        // Ray 90 points straight ahead (to within the rotation drift).
+        assert!((s.ranges[90] - 49.75).abs() < 1e-9, "{}", s.ranges[90]);
         spec.fov = 2.0 * PI;
         assert_eq!(spec.ray_count(), 360);
     }

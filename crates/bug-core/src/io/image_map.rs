@@ -103,3 +103,78 @@ pub fn save_image_map(map: &OccupancyGrid, path: &Path) -> Result<(), IoError> {
         message: e.to_string(),
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::format;
+    use alloc::vec;
+
+    /// CRC-32 (IEEE) as PNG chunks need it, bit by bit.
+    fn crc32(bytes: &[u8]) -> u32 {
+        let mut crc = 0xFFFF_FFFFu32;
+        for &b in bytes {
+            crc ^= u32::from(b);
+            for _ in 0..8 {
+                crc = if crc & 1 == 1 {
+                    (crc >> 1) ^ 0xEDB8_8320
+                } else {
+                    crc >> 1
+                };
+            }
+        }
+        !crc
+    }
+
+    /// A PNG signature, an IHDR claiming `w` × `h`, and no pixel data.
+    fn png_header_only(w: u32, h: u32) -> Vec<u8> {
+        let mut out = vec![0x89, b'P', b'N', b'G', 0x0D, 0x0A, 0x1A, 0x0A];
+        let mut chunk = b"IHDR".to_vec();
+        chunk.extend_from_slice(&w.to_be_bytes());
+        chunk.extend_from_slice(&h.to_be_bytes());
+        chunk.extend_from_slice(&[8, 0, 0, 0, 0]); // 8-bit grey, no interlace
+        out.extend_from_slice(&13u32.to_be_bytes());
+        out.extend_from_slice(&chunk);
+        out.extend_from_slice(&crc32(&chunk).to_be_bytes());
+        // An empty IDAT: the decoder reads the header up to the first one.
+        out.extend_from_slice(&0u32.to_be_bytes());
+        out.extend_from_slice(b"IDAT");
+        out.extend_from_slice(&crc32(b"IDAT").to_be_bytes());
+        out
+    }
+
+    #[test]
+    fn oversized_image_is_refused_from_its_header() {
+        let bytes = png_header_only(9000, 100);
+        let e = load_image_map_bytes(&bytes, "big.png", MAX_IMAGE_SIDE).expect_err("too large");
+        assert_eq!(
+            format!("{e}"),
+            "big.png: image is 9000 x 100, larger than the limit 8192 x 8192"
+        );
+    }
+
+    #[test]
+    fn corrupt_bytes_name_the_file() {
+        let e = load_image_map_bytes(b"not an image at all", "junk.png", MAX_IMAGE_SIDE).expect_err("junk");
+        assert!(format!("{e}").starts_with("junk.png: not a readable image"), "{e}");
+        let mut truncated = png_header_only(4, 4);
+        truncated.truncate(20);
+        assert!(load_image_map_bytes(&truncated, "cut.png", MAX_IMAGE_SIDE).is_err());
+    }
+
+    #[test]
+    fn dark_colour_pixels_are_obstacles_and_png_round_trips() {
+        // Red (luma 76) is an obstacle, yellow (luma 226) and transparent
+        // black are free.
+        let mut img = image::RgbaImage::new(3, 1);
+        img.put_pixel(0, 0, image::Rgba([255, 0, 0, 255]));
+        img.put_pixel(1, 0, image::Rgba([255, 255, 0, 255]));
+        img.put_pixel(2, 0, image::Rgba([0, 0, 0, 0]));
+        let mut bytes = Cursor::new(Vec::new());
+        img.write_to(&mut bytes, image::ImageFormat::Png).expect("encode");
+        let map = load_image_map_bytes(bytes.get_ref(), "c.png", MAX_IMAGE_SIDE).expect("decode");
+        assert_eq!(map.cells(), &[true, false, false]);
+        let again = load_image_map_bytes(&map_to_png_bytes(&map).expect("png"), "m.png", MAX_IMAGE_SIDE).expect("map");
+        assert_eq!(again.cells(), map.cells());
+    }
+}
