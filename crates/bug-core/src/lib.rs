@@ -57,6 +57,7 @@ pub mod io;
 pub mod map;
 pub mod mapping;
 pub mod maxrange;
+pub mod online;
 pub mod params;
 pub mod sim;
 pub mod tentacle;

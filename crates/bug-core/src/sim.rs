@@ -23,7 +23,9 @@ use crate::drawbot::{DrawInput, Frame, draw};
 use crate::drive::{DriveLimits, Motion, drive};
 use crate::geom::{Point, Pose, distance};
 use crate::map::OccupancyGrid;
+use crate::mapping::MappingError;
 use crate::maxrange::{RangeNoise, Scan, SensorSpec, scan};
+use crate::online::OnlineMap;
 use crate::params::{AlgorithmKind, ParamError, Params, Scenario};
 use crate::tentacle::{TentaclePrediction, TentacleSet, predict};
 
@@ -180,6 +182,10 @@ pub struct Report {
     pub min_clearance: f64,
     /// Final pose as [x, y, theta_deg].
     pub final_pose: [f64; 3],
+    /// Online sensing only: share of the map's cells the car's scans
+    /// revealed, in [0, 1] (see [`crate::online`]).
+    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
+    pub revealed: Option<f64>,
 }
 
 /// A running simulation of one scenario. Cloning snapshots it exactly.
@@ -205,6 +211,7 @@ pub struct Simulation {
     trace: Option<Trace>,
     outcome: Option<Outcome>,
     still_steps: u64,
+    online: Option<OnlineMap>,
 }
 
 /// Trail points closer than this to the previous one are not kept.
@@ -242,6 +249,7 @@ impl Simulation {
             trace: None,
             outcome: None,
             still_steps: 0,
+            online: None,
             pilot,
             scenario,
         })
@@ -259,6 +267,14 @@ impl Simulation {
         self
     }
 
+    /// Online sensing from now on: the car starts knowing nothing and its
+    /// decisions see only the map built from its own scans (see
+    /// [`crate::online`]); the report then carries the revealed share.
+    pub fn with_online(mut self) -> Result<Self, MappingError> {
+        self.online = Some(OnlineMap::new(&self.scenario.map, &self.sensor)?);
+        Ok(self)
+    }
+
     /// Runs one cycle; returns the outcome once the run has ended.
     pub fn step(&mut self) -> Option<Outcome> {
         if self.outcome.is_some() {
@@ -272,10 +288,14 @@ impl Simulation {
             return self.finish(Outcome::StepLimit);
         }
         let needs = self.pilot.needs();
-        if needs.scan || needs.antennae || needs.tentacles {
+        if needs.scan || needs.antennae || needs.tentacles || self.online.is_some() {
             self.last_scan = Some(scan(&self.pose, &self.sensor, &self.scenario.map, self.noise.as_mut()));
         }
-        let decision = self.pilot.decide(self.steps, self.pose, self.last_scan.as_ref());
+        let perceived = match (self.online.as_mut(), self.last_scan.as_ref()) {
+            (Some(online), Some(s)) => Some(online.sense(s, &self.sensor)),
+            (_, s) => s,
+        };
+        let decision = self.pilot.decide(self.steps, self.pose, perceived);
         self.mode = decision.mode;
         self.tentacle = decision.tentacle;
         for e in &decision.events {
@@ -363,6 +383,7 @@ impl Simulation {
             leaves: self.leaves.iter().map(pair).collect(),
             min_clearance: self.min_clearance,
             final_pose: [self.pose.x, self.pose.y, self.pose.theta.to_degrees()],
+            revealed: self.online.as_ref().map(OnlineMap::revealed_share),
         }
     }
 
@@ -436,6 +457,11 @@ impl Simulation {
     /// The last scan, if one was taken.
     pub fn last_scan(&self) -> Option<&Scan> {
         self.last_scan.as_ref()
+    }
+
+    /// The built map, when sensing online.
+    pub fn online(&self) -> Option<&OnlineMap> {
+        self.online.as_ref()
     }
 
     /// The pilot (latest readings and predictions).
