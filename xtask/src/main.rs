@@ -1,7 +1,10 @@
 //! Build tasks for bugsim, run as `cargo xtask <task>`.
 
 mod ci;
+mod e2e;
 mod maps;
+mod serve;
+mod web;
 
 use std::path::PathBuf;
 
@@ -27,7 +30,10 @@ fn run() -> Result<()> {
     match args.first().map(String::as_str) {
         Some("gen-maps") => maps::generate(&workspace_root().join("maps")),
         Some("ci") => ci::run(),
-        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps)"),
-        None => bail!("usage: cargo xtask <task> (tasks: gen-maps)"),
+        Some("web") => web::run(&args),
+        Some("serve") => serve::run(&args),
+        Some("e2e") => e2e::run(&args),
+        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e)"),
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e)"),
     }
 }
