@@ -11,6 +11,83 @@ pub fn load_map(path: &Path) -> Result<OccupancyGrid> {
     bug_core::io::load_map_file(path).map_err(|e| anyhow!("{e}"))
 }
 
+/// `--scale`: world units per map cell.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Scale {
+    /// One cell holds the car in any heading: ⌈√(length² + width²)⌉ (39 for
+    /// the patent's 30 × 24), so every passable cell is a valid start.
+    Auto,
+    /// The file's own cell size: 1 for images and `.map`, the resolution for
+    /// ROS maps.
+    Native,
+    /// This many world units per cell.
+    Factor(f64),
+}
+
+impl core::str::FromStr for Scale {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "auto" => Ok(Scale::Auto),
+            "native" => Ok(Scale::Native),
+            _ => match s.parse::<f64>() {
+                Ok(v) if v.is_finite() && v > 0.0 => Ok(Scale::Factor(v)),
+                _ => Err(format!("'{s}' is not auto, native or a positive number")),
+            },
+        }
+    }
+}
+
+impl Scale {
+    /// The default for a file: `auto` for Moving AI `.map` grids (a few
+    /// cells across their corridors), `native` for everything else.
+    pub fn default_for(path: &Path) -> Scale {
+        let ext = path.extension().map(|e| e.to_string_lossy().to_ascii_lowercase());
+        if ext.as_deref() == Some("map") {
+            Scale::Auto
+        } else {
+            Scale::Native
+        }
+    }
+
+    /// The cell size this scale gives a map of native cell size `native`.
+    pub fn cell_size(self, native: f64, params: &Params) -> f64 {
+        match self {
+            Scale::Auto => params.car_length.hypot(params.car_width).ceil(),
+            Scale::Native => native,
+            Scale::Factor(v) => v,
+        }
+    }
+}
+
+/// Rebuilds `map` with cells of side `cell_size`; the origin scales with it,
+/// so cell (col, row) keeps its place relative to the origin.
+pub fn rescale(map: OccupancyGrid, cell_size: f64) -> Result<OccupancyGrid> {
+    if cell_size == map.cell_size() {
+        return Ok(map);
+    }
+    let origin = map.origin() * (cell_size / map.cell_size());
+    OccupancyGrid::from_cells(map.width(), map.height(), cell_size, origin, map.cells().to_vec())
+        .map_err(|e| anyhow!("--scale: {e}"))
+}
+
+/// Loads a map and applies `--scale` (or the file's default); returns the
+/// map and the cell size used.
+pub fn load_map_scaled(path: &Path, scale: Option<Scale>, params: &Params) -> Result<OccupancyGrid> {
+    let map = load_map(path)?;
+    let size = scale
+        .unwrap_or_else(|| Scale::default_for(path))
+        .cell_size(map.cell_size(), params);
+    rescale(map, size)
+}
+
+/// The file name of a path, for tables.
+pub fn file_name(path: &Path) -> String {
+    path.file_name()
+        .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned())
+}
+
 /// Parameters: the patent defaults, then `--params FILE.toml`, then each
 /// `--set KEY=VALUE` in order; validated at the end.
 pub fn load_params(file: Option<&Path>, sets: &[String]) -> Result<Params> {

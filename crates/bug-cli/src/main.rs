@@ -2,8 +2,17 @@
 //! pictures and map tools. Every failure is one line on stderr and exit
 //! code 2; nothing panics on bad input.
 
+extern crate alloc;
+
+mod batch;
+mod bench;
 mod common;
+mod demo;
+mod mapcmd;
+mod render;
+mod results;
 mod run;
+mod svg;
 
 use std::process::ExitCode;
 
@@ -20,8 +29,19 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Run one scenario and print a one-line summary.
+    /// Run one scenario and print a one-line summary (optionally pictures).
     Run(run::RunArgs),
+    /// Run many scenarios x algorithms in parallel; CSV/JSONL rows and a summary.
+    Batch(batch::BatchArgs),
+    /// Run one scenario and draw it: SVG with a legend, PNG, animated GIF.
+    Render(render::RenderArgs),
+    /// Every algorithm on the default map; pictures into ./bugsim-demo/.
+    Demo(demo::DemoArgs),
+    /// Throughput figures: rays, steps and runs per second.
+    Bench(bench::BenchArgs),
+    /// Map tools: convert between formats, print information.
+    #[command(subcommand)]
+    Map(mapcmd::MapCommand),
 }
 
 fn main() -> ExitCode {
@@ -37,6 +57,11 @@ fn main() -> ExitCode {
     };
     let result = match &cli.command {
         Command::Run(args) => run::execute(args),
+        Command::Batch(args) => batch::execute(args),
+        Command::Render(args) => render::execute(args),
+        Command::Demo(args) => demo::execute(args),
+        Command::Bench(args) => bench::execute(args),
+        Command::Map(cmd) => mapcmd::execute(cmd),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,5 @@
-//! `bugsim run`: one scenario, a one-line summary, optional JSON report and
-//! CSV trace.
+//! `bugsim run`: one scenario, a one-line summary, optional JSON report, CSV
+//! trace and pictures (SVG/PNG/GIF).
 
 use std::path::PathBuf;
 
@@ -7,20 +7,36 @@ use anyhow::{Result, anyhow, bail};
 use bug_core::prelude::*;
 use clap::Args;
 
-use crate::common::{load_map, load_params, parse_algorithm, parse_point, parse_pose, summary_line, write_text};
+use crate::common::{
+    Scale, file_name, load_map_scaled, load_params, parse_algorithm, parse_point, parse_pose, summary_line, write_text,
+};
+use crate::render::{PictureArgs, run_and_report};
 
 /// Arguments of `bugsim run`.
 #[derive(Debug, Args)]
 pub struct RunArgs {
-    /// Map file (PNG/JPEG/BMP image; dark = obstacle).
+    /// Map file: image (PNG/JPEG/BMP, dark = obstacle), Moving AI .map or ROS .yaml.
+    #[arg(long, required_unless_present = "scen")]
+    pub map: Option<PathBuf>,
+    /// Take map, start and goal from problem --index of this Moving AI .scen file.
+    #[arg(long, conflicts_with_all = ["map", "start", "goal", "walk"], requires = "index")]
+    pub scen: Option<PathBuf>,
+    /// Problem number in --scen, counted from 0 in file order (as in batch ids).
+    #[arg(long, requires = "scen")]
+    pub index: Option<usize>,
+    /// Extra folder to look for the .scen's map in.
+    #[arg(long, requires = "scen")]
+    pub maps: Option<PathBuf>,
+    /// World units per map cell: auto (the car fits in one cell; default for
+    /// .map), native (the file's own; default otherwise) or a number.
     #[arg(long)]
-    pub map: PathBuf,
+    pub scale: Option<Scale>,
     /// Algorithm name (e.g. go-to-goal, polyline-bug, arc-bug).
     #[arg(long)]
     pub algo: String,
     /// Start pose X,Y,THETA_DEG in world units (X right, Y up).
-    #[arg(long, allow_hyphen_values = true)]
-    pub start: String,
+    #[arg(long, allow_hyphen_values = true, required_unless_present = "scen")]
+    pub start: Option<String>,
     /// Goal X,Y.
     #[arg(long, conflicts_with = "walk", allow_hyphen_values = true)]
     pub goal: Option<String>,
@@ -42,18 +58,31 @@ pub struct RunArgs {
     /// Keep every Nth step in the trace.
     #[arg(long, default_value_t = 1)]
     pub trace_every: u64,
+    /// Pictures of the run.
+    #[command(flatten)]
+    pub pictures: PictureArgs,
 }
 
-/// Builds the scenario `run` describes.
-pub fn scenario(args: &RunArgs) -> Result<Scenario> {
+/// Builds the scenario `run` describes, and the map's name for the summary.
+pub fn scenario(args: &RunArgs) -> Result<(Scenario, String)> {
     let algorithm = parse_algorithm(&args.algo)?;
     let mut params = load_params(args.params.as_deref(), &args.sets)?;
     if args.trace_every == 0 {
         bail!("--trace-every 0: must be at least 1");
     }
     params.trace_every = args.trace_every;
-    let map = load_map(&args.map)?;
-    let start = parse_pose("--start", &args.start)?;
+    if let (Some(scen), Some(index)) = (&args.scen, args.index) {
+        let dirs: Vec<PathBuf> = args.maps.iter().cloned().collect();
+        let problem = crate::batch::scen_problem(scen, index, &dirs, args.scale, &params)?;
+        let scenario = crate::batch::scen_scenario(&problem, params, algorithm);
+        scenario.validate().map_err(|e| anyhow!("{e}"))?;
+        return Ok((scenario, problem.map_name));
+    }
+    let (Some(map_path), Some(start)) = (&args.map, &args.start) else {
+        bail!("give --map and --start, or --scen and --index");
+    };
+    let map = load_map_scaled(map_path, args.scale, &params)?;
+    let start = parse_pose("--start", start)?;
     let scenario = match (&args.goal, args.walk) {
         (Some(g), None) => Scenario::new(map, start, parse_point("--goal", g)?, params, algorithm),
         (None, Some(w)) => {
@@ -68,26 +97,22 @@ pub fn scenario(args: &RunArgs) -> Result<Scenario> {
         (Some(_), Some(_)) => bail!("give either --goal or --walk, not both"),
     };
     scenario.validate().map_err(|e| anyhow!("{e}"))?;
-    Ok(scenario)
+    Ok((scenario, file_name(map_path)))
 }
 
 /// Runs `bugsim run`.
 pub fn execute(args: &RunArgs) -> Result<()> {
-    let scenario = scenario(args)?;
-    let mut sim = Simulation::new(scenario).map_err(|e| anyhow!("{e}"))?;
-    if args.trace.is_some() {
-        sim = sim.with_trace();
-    }
-    let report = sim.run();
-    let name = args
-        .map
-        .file_name()
-        .map_or_else(|| args.map.display().to_string(), |n| n.to_string_lossy().into_owned());
-    println!("{}", summary_line(&name, &report));
+    let (scenario, name) = scenario(args)?;
+    run_and_report(scenario, args, &name)
+}
+
+/// Prints the summary line and writes the JSON report and CSV trace.
+pub fn print_and_save(args: &RunArgs, map_name: &str, report: &Report, trace: Option<&Trace>) -> Result<()> {
+    println!("{}", summary_line(map_name, report));
     if let Some(path) = &args.json {
-        write_text(path, &(serde_json::to_string_pretty(&report)? + "\n"))?;
+        write_text(path, &(serde_json::to_string_pretty(report)? + "\n"))?;
     }
-    if let (Some(path), Some(trace)) = (&args.trace, sim.trace()) {
+    if let (Some(path), Some(trace)) = (&args.trace, trace) {
         write_text(path, &trace.to_csv())?;
     }
     Ok(())

@@ -1,0 +1,433 @@
+//! `bugsim batch`: many scenarios × algorithms in parallel, one result row
+//! per run, a summary table at the end.
+//!
+//! Scenarios come from Moving AI `.scen` files (`--scen`, maps found in
+//! `--maps DIR`, beside the `.scen` or in `../maps/`) or from a TOML list
+//! (`--scenarios`). Runs go through a local rayon pool of `--jobs` threads;
+//! the rows come back in scenario order whatever the job count. `--shard
+//! I/N` keeps the I-th of N contiguous blocks of scenarios, so concatenating
+//! the outputs of shards 0..N in order gives the unsharded output.
+
+use alloc::sync::Arc;
+use core::panic::AssertUnwindSafe;
+use std::collections::HashMap;
+use std::io::IsTerminal;
+use std::panic::catch_unwind;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result, anyhow, bail};
+use bug_core::io::{ScenEntry, find_scen_map, load_scen};
+use bug_core::prelude::*;
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+
+use crate::common::{Scale, file_name, load_map, load_params, parse_algorithm, rescale, write_text};
+use crate::results::{Row, summary, to_csv, to_jsonl};
+
+/// Arguments of `bugsim batch`.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    /// Moving AI scenario file (repeatable); every problem in it is a scenario.
+    #[arg(long)]
+    pub scen: Vec<PathBuf>,
+    /// Folder holding the maps the .scen files name (repeatable; searched first).
+    #[arg(long)]
+    pub maps: Vec<PathBuf>,
+    /// Keep only problems of this bucket (repeatable).
+    #[arg(long)]
+    pub bucket: Vec<u32>,
+    /// Keep at most N problems per .scen file, evenly spaced through it.
+    #[arg(long)]
+    pub limit: Option<usize>,
+    /// TOML scenario list (maps, starts, goals); see docs/cli.md.
+    #[arg(long)]
+    pub scenarios: Vec<PathBuf>,
+    /// Algorithm (repeatable; default: every Bug algorithm).
+    #[arg(long)]
+    pub algo: Vec<String>,
+    /// World units per map cell: auto (the car fits in one cell; default for
+    /// .map), native or a number.
+    #[arg(long)]
+    pub scale: Option<Scale>,
+    /// Parameter file (TOML).
+    #[arg(long)]
+    pub params: Option<PathBuf>,
+    /// Override one parameter (repeatable). Batch starts from step=1.0.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Step limit per run: this many times the optimal (or straight) length
+    /// in steps, at least 1000 and at most max_steps; 0 keeps max_steps.
+    #[arg(long, default_value_t = 10.0)]
+    pub limit_factor: f64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub jobs: Option<usize>,
+    /// Run only shard I of N (0 ≤ I < N), e.g. --shard 0/4.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Write the rows as CSV.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Write the rows as JSON lines.
+    #[arg(long)]
+    pub jsonl: Option<PathBuf>,
+    /// Exit with an error if any run ended in `error`.
+    #[arg(long)]
+    pub strict: bool,
+}
+
+/// One scenario of a batch, map loaded and scaled.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// Stable id (`FILE#INDEX` or the TOML id).
+    pub id: String,
+    /// The map.
+    pub map: Arc<OccupancyGrid>,
+    /// Map file name.
+    pub map_name: String,
+    /// Start pose.
+    pub start: Pose,
+    /// Goal.
+    pub goal: Point,
+    /// Optimal length in world units, when known.
+    pub optimal: Option<f64>,
+}
+
+/// The scenario of one problem.
+pub fn scen_scenario(p: &Problem, params: Params, algorithm: AlgorithmKind) -> Scenario {
+    Scenario::new((*p.map).clone(), p.start, p.goal, params, algorithm)
+}
+
+/// Loaded maps, by path and scale (the parameters are the same for a batch).
+#[derive(Default)]
+struct MapCache(HashMap<(PathBuf, String), Arc<OccupancyGrid>>);
+
+impl MapCache {
+    fn get(&mut self, path: &Path, scale: Option<Scale>, params: &Params) -> Result<Arc<OccupancyGrid>> {
+        let scale = scale.unwrap_or_else(|| Scale::default_for(path));
+        let key = (path.to_path_buf(), format!("{scale:?}"));
+        if let Some(m) = self.0.get(&key) {
+            return Ok(m.clone());
+        }
+        let map = load_map(path)?;
+        let size = scale.cell_size(map.cell_size(), params);
+        let m = Arc::new(rescale(map, size)?);
+        self.0.insert(key, m.clone());
+        Ok(m)
+    }
+}
+
+/// A problem of a `.scen` file: start at the start cell's centre heading
+/// for the goal cell's centre.
+fn problem_of(scen: &Path, index: usize, e: &ScenEntry, map_path: &Path, map: Arc<OccupancyGrid>) -> Result<Problem> {
+    if (e.map_width, e.map_height) != (map.width(), map.height()) {
+        bail!(
+            "{}:{}: problem is for a {} x {} map but {} is {} x {}",
+            scen.display(),
+            e.line,
+            e.map_width,
+            e.map_height,
+            map_path.display(),
+            map.width(),
+            map.height()
+        );
+    }
+    let (s, g) = (e.start_point(&map), e.goal_point(&map));
+    let heading = if s == g { 0.0 } else { (g.y - s.y).atan2(g.x - s.x) };
+    Ok(Problem {
+        id: format!("{}#{index}", file_name(scen)),
+        optimal: Some(e.optimal_world(&map)),
+        map_name: file_name(map_path),
+        start: Pose::new(s.x, s.y, heading),
+        goal: g,
+        map,
+    })
+}
+
+/// Problem `index` of one `.scen` file (for `run --scen`).
+pub fn scen_problem(
+    scen: &Path,
+    index: usize,
+    dirs: &[PathBuf],
+    scale: Option<Scale>,
+    params: &Params,
+) -> Result<Problem> {
+    let file = load_scen(scen).map_err(|e| anyhow!("{e}"))?;
+    let e = file
+        .entries
+        .get(index)
+        .ok_or_else(|| anyhow!("{}: no problem {index} (it has {})", scen.display(), file.entries.len()))?;
+    let path = find_scen_map(scen, e, dirs).map_err(|e| anyhow!("{e}"))?;
+    let map = MapCache::default().get(&path, scale, params)?;
+    problem_of(scen, index, e, &path, map)
+}
+
+/// Indices `k·n/limit` for k < limit: an even sample of `0..n`.
+fn even_sample(n: usize, limit: Option<usize>) -> Vec<usize> {
+    match limit {
+        Some(l) if l < n => (0..l).map(|k| k * n / l).collect(),
+        _ => (0..n).collect(),
+    }
+}
+
+fn scen_problems(args: &BatchArgs, params: &Params, cache: &mut MapCache) -> Result<Vec<Problem>> {
+    let mut out = Vec::new();
+    for scen in &args.scen {
+        let file = load_scen(scen).map_err(|e| anyhow!("{e}"))?;
+        let kept: Vec<usize> = (0..file.entries.len())
+            .filter(|&i| args.bucket.is_empty() || args.bucket.contains(&file.entries[i].bucket))
+            .collect();
+        for k in even_sample(kept.len(), args.limit) {
+            let i = kept[k];
+            let e = &file.entries[i];
+            let path = find_scen_map(scen, e, &args.maps).map_err(|e| anyhow!("{e}"))?;
+            let map = cache.get(&path, args.scale, params)?;
+            out.push(problem_of(scen, i, e, &path, map)?);
+        }
+    }
+    Ok(out)
+}
+
+/// A scenario of a TOML list.
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlScenario {
+    id: Option<String>,
+    map: PathBuf,
+    start: [f64; 3],
+    goal: Option<[f64; 2]>,
+    walk: Option<f64>,
+    optimal: Option<f64>,
+    scale: Option<String>,
+}
+
+/// A TOML scenario list: `[[scenario]]` tables.
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TomlFile {
+    #[serde(default)]
+    scenario: Vec<TomlScenario>,
+}
+
+fn toml_problems(path: &Path, args: &BatchArgs, params: &Params, cache: &mut MapCache) -> Result<Vec<Problem>> {
+    let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
+    let file: TomlFile = toml::from_str(&text)
+        .map_err(|e| anyhow!("{}: {}", path.display(), crate::common::one_line(&e.to_string())))?;
+    let dir = path.parent().unwrap_or_else(|| Path::new(""));
+    let mut out = Vec::new();
+    for (i, s) in file.scenario.iter().enumerate() {
+        let id = s.id.clone().unwrap_or_else(|| format!("{}#{i}", file_name(path)));
+        let scale = match &s.scale {
+            Some(t) => Some(
+                t.parse::<Scale>()
+                    .map_err(|e| anyhow!("{}: scenario {id}: scale {e}", path.display()))?,
+            ),
+            None => args.scale,
+        };
+        let map_path = dir.join(&s.map);
+        let map = cache.get(&map_path, scale, params)?;
+        let start = Pose::new(s.start[0], s.start[1], s.start[2].to_radians());
+        let goal = match (s.goal, s.walk) {
+            (Some([x, y]), None) => Point::new(x, y),
+            (None, Some(w)) => start.position() + start.forward() * w,
+            _ => bail!("{}: scenario {id}: give exactly one of goal and walk", path.display()),
+        };
+        out.push(Problem {
+            id,
+            map,
+            map_name: file_name(&map_path),
+            start,
+            goal,
+            optimal: s.optimal,
+        });
+    }
+    Ok(out)
+}
+
+/// Parses `I/N`.
+fn parse_shard(s: &str) -> Result<(usize, usize)> {
+    let bad = || anyhow!("--shard {s}: expected I/N with 0 <= I < N, e.g. 0/4");
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i >= n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// The algorithms to run: those named, else every one but go-to-goal (when
+/// there are others).
+pub fn chosen_algorithms(names: &[String]) -> Result<Vec<AlgorithmKind>> {
+    if names.is_empty() {
+        let bugs: Vec<AlgorithmKind> = AlgorithmKind::ALL
+            .iter()
+            .copied()
+            .filter(|k| *k != AlgorithmKind::GoToGoal)
+            .collect();
+        return Ok(if bugs.is_empty() {
+            AlgorithmKind::ALL.to_vec()
+        } else {
+            bugs
+        });
+    }
+    names.iter().map(|n| parse_algorithm(n)).collect()
+}
+
+/// Runs one scenario; every failure, even a panic, becomes an `error` row.
+fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Row {
+    let t0 = Instant::now();
+    let mut params = params.clone();
+    if factor > 0.0 {
+        let reference = p
+            .optimal
+            .filter(|o| *o > 0.0)
+            .unwrap_or_else(|| (p.goal - p.start.position()).norm());
+        let limit = (factor * reference / params.step).ceil().max(1000.0);
+        params.max_steps = params.max_steps.min(limit as u64);
+    }
+    let result = catch_unwind(AssertUnwindSafe(|| {
+        Simulation::new(scen_scenario(p, params, kind))
+            .map(|mut sim| sim.run())
+            .map_err(|e| e.to_string())
+    }));
+    let ms = t0.elapsed().as_secs_f64() * 1000.0;
+    match result {
+        Ok(Ok(report)) => Row::from_report(&p.id, &p.map_name, p.optimal, &report, ms),
+        Ok(Err(msg)) => Row::error(&p.id, &p.map_name, kind.name(), p.optimal, msg, ms),
+        Err(panic) => {
+            let msg = panic
+                .downcast_ref::<String>()
+                .cloned()
+                .or_else(|| panic.downcast_ref::<&str>().map(|s| s.to_string()))
+                .unwrap_or_else(|| String::from("unknown"));
+            Row::error(&p.id, &p.map_name, kind.name(), p.optimal, format!("panic: {msg}"), ms)
+        }
+    }
+}
+
+/// Batch parameters: the patent defaults with step 1.0, then the file and `--set`s.
+fn batch_params(args: &BatchArgs) -> Result<Params> {
+    let mut sets = vec![String::from("step=1.0")];
+    sets.extend(args.sets.iter().cloned());
+    load_params(args.params.as_deref(), &sets)
+}
+
+/// Runs `bugsim batch`.
+pub fn execute(args: &BatchArgs) -> Result<()> {
+    if args.scen.is_empty() && args.scenarios.is_empty() {
+        bail!("batch: give --scen FILE or --scenarios FILE.toml");
+    }
+    if !(args.limit_factor.is_finite() && args.limit_factor >= 0.0) {
+        bail!("--limit-factor {}: must be a non-negative number", args.limit_factor);
+    }
+    let algorithms = chosen_algorithms(&args.algo)?;
+    let params = batch_params(args)?;
+    let jobs = match args.jobs {
+        Some(0) => bail!("--jobs 0: must be at least 1"),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, usize::from),
+    };
+    let mut cache = MapCache::default();
+    let mut problems = scen_problems(args, &params, &mut cache)?;
+    for path in &args.scenarios {
+        problems.extend(toml_problems(path, args, &params, &mut cache)?);
+    }
+    if let Some(s) = &args.shard {
+        let (i, n) = parse_shard(s)?;
+        let len = problems.len();
+        problems = problems.drain(i * len / n..(i + 1) * len / n).collect();
+    }
+    let runs: Vec<(&Problem, AlgorithmKind)> = problems
+        .iter()
+        .flat_map(|p| algorithms.iter().map(move |&k| (p, k)))
+        .collect();
+    let bar = if std::io::stderr().is_terminal() {
+        let bar = ProgressBar::new(runs.len() as u64);
+        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}") {
+            bar.set_style(style);
+        }
+        Some(bar)
+    } else {
+        None
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .context("starting the worker threads")?;
+    let t0 = Instant::now();
+    let rows: Vec<Row> = pool.install(|| {
+        runs.par_iter()
+            .map(|&(p, k)| {
+                let row = run_one(p, k, &params, args.limit_factor);
+                if let Some(b) = &bar {
+                    b.inc(1);
+                }
+                row
+            })
+            .collect()
+    });
+    let wall = t0.elapsed().as_secs_f64();
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    for r in rows.iter().filter(|r| r.outcome == "error") {
+        eprintln!(
+            "bugsim: {} ({}): error: {}",
+            r.id,
+            r.algorithm,
+            r.message.as_deref().unwrap_or("")
+        );
+    }
+    if let Some(path) = &args.csv {
+        write_text(path, &to_csv(&rows))?;
+    }
+    if let Some(path) = &args.jsonl {
+        write_text(path, &to_jsonl(&rows)?)?;
+    }
+    let mut scales: Vec<String> = Vec::new();
+    for p in &problems {
+        let s = format!("{} x{}", p.map_name, p.map.cell_size());
+        if !scales.contains(&s) {
+            scales.push(s);
+        }
+    }
+    println!(
+        "{} runs of {} scenarios in {wall:.2} s on {jobs} thread(s); world units per cell: {}",
+        rows.len(),
+        problems.len(),
+        scales.join(", ")
+    );
+    let names: Vec<&str> = algorithms.iter().map(|k| k.name()).collect();
+    print!("{}", summary(&rows, &names));
+    let errors = rows.iter().filter(|r| r.outcome == "error").count();
+    if args.strict && errors > 0 {
+        bail!("{errors} of {} runs ended in error (--strict)", rows.len());
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn even_sample_spreads_through_the_file() {
+        assert_eq!(even_sample(10, Some(4)), vec![0, 2, 5, 7]);
+        assert_eq!(even_sample(3, Some(5)), vec![0, 1, 2]);
+        assert_eq!(even_sample(3, None), vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn shards_tile_the_list() {
+        assert_eq!(parse_shard("1/4").expect("ok"), (1, 4));
+        assert!(parse_shard("4/4").is_err() && parse_shard("0/0").is_err() && parse_shard("x").is_err());
+        let len = 10;
+        let blocks: Vec<core::ops::Range<usize>> = (0..3).map(|i| i * len / 3..(i + 1) * len / 3).collect();
+        assert_eq!(blocks, vec![0..3, 3..6, 6..10]);
+    }
+}

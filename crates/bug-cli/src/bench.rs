@@ -1,0 +1,191 @@
+//! `bugsim bench`: built-in throughput figures on the default map with the
+//! patent's defaults, so users can compare machines and algorithms.
+//!
+//! - `rays_per_s`: 180-ray fans of range 150 (the sensor's rays) cast with
+//!   the distance-field marcher from deterministic random free poses;
+//! - `steps_per_s`: full `Simulation::step()` (all seven blocks) of arc Bug
+//!   once it is boundary following on the default scenario;
+//! - `runs_per_s`: whole default scenarios at step 1.0, per algorithm.
+//!
+//! Each figure is the median of five samples of `--seconds / 5` each.
+
+use core::time::Duration;
+use std::time::Instant;
+
+use anyhow::{Result, bail};
+use bug_core::geom::{Point, Vector, heading_vector};
+use bug_core::maxrange::cast_ray_marching;
+use bug_core::prelude::*;
+use clap::Args;
+
+use crate::batch::chosen_algorithms;
+use crate::demo::{default_map, default_scenario};
+
+/// Arguments of `bugsim bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Time spent on each figure, seconds.
+    #[arg(long, default_value_t = 2.0)]
+    pub seconds: f64,
+}
+
+/// Median rate (units per second) of five samples of `budget / 5`; `work`
+/// does some units and returns how many.
+fn measure(budget: Duration, mut work: impl FnMut() -> u64) -> f64 {
+    let slice = budget / 5;
+    let mut rates: Vec<f64> = (0..5)
+        .map(|_| {
+            let t0 = Instant::now();
+            let mut units = 0u64;
+            while t0.elapsed() < slice || units == 0 {
+                units += work();
+            }
+            units as f64 / t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    rates.sort_by(f64::total_cmp);
+    rates[2]
+}
+
+/// Deterministic free poses (a 64-bit LCG, as in the raycast bench).
+fn free_poses(map: &OccupancyGrid, n: usize) -> Vec<Pose> {
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        state = state
+            .wrapping_mul(6_364_136_223_846_793_005)
+            .wrapping_add(1_442_695_040_888_963_407);
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut poses = Vec::with_capacity(n);
+    while poses.len() < n {
+        let p = Point::new(next() * map.world_width(), next() * map.world_height());
+        if !map.is_occupied_at(p) {
+            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * core::f64::consts::TAU));
+        }
+    }
+    poses
+}
+
+fn rays_per_s(map: &OccupancyGrid, budget: Duration) -> f64 {
+    let rays: Vec<(Point, Vector)> = free_poses(map, 256)
+        .iter()
+        .flat_map(|p| {
+            (0..180).map(move |k| {
+                (
+                    p.position(),
+                    heading_vector(p.theta + (f64::from(k) - 89.5).to_radians()),
+                )
+            })
+        })
+        .collect();
+    let mut sink = 0.0;
+    let rate = measure(budget, || {
+        for &(o, d) in &rays {
+            sink += cast_ray_marching(map, o, d, 150.0).distance;
+        }
+        rays.len() as u64
+    });
+    core::hint::black_box(sink);
+    rate
+}
+
+/// Steps per second of `kind` from its first boundary-following cycle
+/// (its start, if it never follows a boundary); also the mode measured.
+fn steps_per_s(map: &OccupancyGrid, kind: AlgorithmKind, budget: Duration) -> Result<(f64, Mode)> {
+    let mut sim = match Simulation::new(default_scenario(map.clone(), kind, Params::default())) {
+        Ok(s) => s,
+        Err(e) => bail!("default scenario: {e}"),
+    };
+    for _ in 0..200_000 {
+        if matches!(sim.mode(), Mode::AvoidTurn | Mode::Straight | Mode::ApproachTurn) || sim.step().is_some() {
+            break;
+        }
+    }
+    let mode = sim.mode();
+    let start = sim.clone();
+    let mut current = start.clone();
+    let rate = measure(budget, || {
+        let mut n = 0;
+        for _ in 0..200 {
+            if current.step().is_some() {
+                current = start.clone();
+            }
+            n += 1;
+        }
+        n
+    });
+    Ok((rate, mode))
+}
+
+fn runs_per_s(map: &OccupancyGrid, kind: AlgorithmKind, budget: Duration) -> Result<f64> {
+    let params = Params {
+        step: 1.0,
+        ..Params::default()
+    };
+    let scenario = default_scenario(map.clone(), kind, params);
+    if let Err(e) = scenario.validate() {
+        bail!("default scenario: {e}");
+    }
+    Ok(measure(budget, || {
+        if let Ok(mut sim) = Simulation::new(scenario.clone()) {
+            core::hint::black_box(sim.run());
+        }
+        1
+    }))
+}
+
+/// Runs `bugsim bench`.
+pub fn execute(args: &BenchArgs) -> Result<()> {
+    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 600.0) {
+        bail!("--seconds {}: must lie in (0, 600]", args.seconds);
+    }
+    let budget = Duration::from_secs_f64(args.seconds);
+    let map = default_map()?;
+    let algorithms = chosen_algorithms(&[])?;
+    let step_kind = AlgorithmKind::from_name("arc-bug")
+        .or_else(|| algorithms.last().copied())
+        .unwrap_or(AlgorithmKind::GoToGoal);
+    let rays = rays_per_s(&map, budget);
+    let (steps, mode) = steps_per_s(&map, step_kind, budget)?;
+    let mut runs = serde_json::Map::new();
+    for &k in &algorithms {
+        runs.insert(k.name().to_string(), serde_json::json!(runs_per_s(&map, k, budget)?));
+    }
+    let cpus = std::thread::available_parallelism().map_or(1, usize::from);
+    if args.json {
+        let v = serde_json::json!({
+            "map": "default.png",
+            "arch": std::env::consts::ARCH,
+            "cpus": cpus,
+            "rays_per_s": rays,
+            "steps_per_s": steps,
+            "steps_algorithm": step_kind.name(),
+            "steps_mode": mode.name(),
+            "runs_per_s": runs,
+        });
+        println!("{v}");
+        return Ok(());
+    }
+    println!(
+        "bugsim bench on default.png, patent defaults ({}, {cpus} cpus, one thread)",
+        std::env::consts::ARCH
+    );
+    println!("{:<44} {:>14}", "figure", "per second");
+    println!("{:<44} {:>14.0}", "rays (180-ray fans, range 150)", rays);
+    println!(
+        "{:<44} {:>14.0}",
+        format!("steps ({}, {})", step_kind.name(), mode.name()),
+        steps
+    );
+    for (name, v) in &runs {
+        println!(
+            "{:<44} {:>14.2}",
+            format!("runs ({name}, default scenario, step 1.0)"),
+            v.as_f64().unwrap_or(0.0)
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,84 @@
+//! `bugsim demo`: every Bug algorithm on the embedded default map with the
+//! patent's defaults; prints the summary and writes SVG, PNG and GIF
+//! pictures of each run into `./bugsim-demo/`.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result, anyhow};
+use bug_core::io::{MAX_IMAGE_SIDE, load_image_map_bytes};
+use bug_core::prelude::*;
+use clap::Args;
+use rayon::prelude::*;
+
+use crate::batch::chosen_algorithms;
+use crate::common::summary_line;
+use crate::render::{PictureArgs, drive};
+use crate::results::{Row, summary};
+
+/// The map the project ships as `maps/default.png` (640 × 400, the patent's size).
+pub const DEFAULT_MAP_PNG: &[u8] = include_bytes!("../../../maps/default.png");
+
+/// The default scenario's start (120, 200) heading 0° and goal (400, 200):
+/// the patent's walk distance 280 through the block and the pocket.
+pub const DEFAULT_START: (f64, f64, f64) = (120.0, 200.0, 0.0);
+/// Goal of the default scenario.
+pub const DEFAULT_GOAL: (f64, f64) = (400.0, 200.0);
+
+/// The embedded default map.
+pub fn default_map() -> Result<OccupancyGrid> {
+    load_image_map_bytes(DEFAULT_MAP_PNG, "default.png", MAX_IMAGE_SIDE).map_err(|e| anyhow!("{e}"))
+}
+
+/// The default scenario for `kind` with `params`.
+pub fn default_scenario(map: OccupancyGrid, kind: AlgorithmKind, params: Params) -> Scenario {
+    let (x, y, t) = DEFAULT_START;
+    let goal = Point::new(DEFAULT_GOAL.0, DEFAULT_GOAL.1);
+    Scenario::new(map, Pose::new(x, y, f64::to_radians(t)), goal, params, kind)
+}
+
+/// Arguments of `bugsim demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Folder for the pictures.
+    #[arg(long, default_value = "bugsim-demo")]
+    pub out: PathBuf,
+}
+
+/// Runs `bugsim demo`.
+pub fn execute(args: &DemoArgs) -> Result<()> {
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    let map = default_map()?;
+    let algorithms = chosen_algorithms(&[])?;
+    let results: Vec<Result<(Report, f64)>> = algorithms
+        .par_iter()
+        .map(|&kind| {
+            let name = kind.name();
+            let pics = PictureArgs {
+                svg: Some(args.out.join(format!("{name}.svg"))),
+                png: Some(args.out.join(format!("{name}.png"))),
+                gif: Some(args.out.join(format!("{name}.gif"))),
+                ..PictureArgs::default()
+            };
+            let t0 = Instant::now();
+            let (report, _) = drive(default_scenario(map.clone(), kind, Params::default()), &pics, false)?;
+            Ok((report, t0.elapsed().as_secs_f64() * 1000.0))
+        })
+        .collect();
+    let mut rows = Vec::new();
+    for (kind, result) in algorithms.iter().zip(results) {
+        let (report, ms) = result?;
+        println!("{}", summary_line("default.png", &report));
+        let straight = Some(report.straight_distance);
+        rows.push(Row::from_report("default", "default.png", straight, &report, ms));
+        println!(
+            "  pictures: {0}/{1}.svg {0}/{1}.png {0}/{1}.gif",
+            args.out.display(),
+            kind.name()
+        );
+    }
+    println!("path ratio = path length / straight distance S-T (280); wall time includes the pictures");
+    let names: Vec<&str> = algorithms.iter().map(|k| k.name()).collect();
+    print!("{}", summary(&rows, &names));
+    Ok(())
+}

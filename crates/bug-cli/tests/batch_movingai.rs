@@ -1,0 +1,87 @@
+//! The CI benchmark batch: four Moving AI maps of different character from
+//! ../shared/data (open arena, dungeon rooms, a maze, a grid of rooms), 50
+//! evenly sampled problems each, every Bug algorithm, two jobs. The numbers
+//! it prints go into BENCHMARKS.md; here it checks that the runs are sound.
+
+mod common;
+
+use std::collections::HashMap;
+
+use bug_core::io::load_scen;
+use common::*;
+
+const SCEN: [&str; 4] = [
+    "arena.map.scen",
+    "den312d.map.scen",
+    "maze-32-32-4-random-1.scen",
+    "room-64-64-8-random-1.scen",
+];
+
+#[test]
+fn four_movingai_maps_fifty_problems_each_every_algorithm() {
+    let Some(data) = shared_data("four_movingai_maps_fifty_problems_each_every_algorithm") else {
+        return;
+    };
+    let t = tempfile::tempdir().expect("tempdir");
+    let dir = data.join("movingai/scen");
+    let mut cmd = bugsim();
+    cmd.current_dir(t.path()).arg("batch");
+    for s in SCEN {
+        cmd.arg("--scen").arg(dir.join(s));
+    }
+    cmd.args(["--limit", "50", "--jobs", "2", "--csv", "ci.csv"]);
+    let out = assert_ok(&cmd.output().expect("bugsim starts"));
+    println!("{out}");
+    let csv = std::fs::read_to_string(t.path().join("ci.csv")).expect("csv");
+    let rows: Vec<Vec<String>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    let algos: Vec<&str> = bug_core::params::AlgorithmKind::ALL
+        .iter()
+        .map(|k| k.name())
+        .filter(|n| *n != "go-to-goal")
+        .collect();
+    assert!(algos.len() >= 2, "polyline and arc Bug both run: {algos:?}");
+    assert_eq!(rows.len(), 4 * 50 * algos.len());
+    // Independent expectations from the .scen files: start, goal, optimum.
+    let mut problems = HashMap::new();
+    for s in SCEN {
+        let file = load_scen(&dir.join(s)).expect("scen parses");
+        for (i, e) in file.entries.iter().enumerate() {
+            problems.insert(format!("{s}#{i}"), e.clone());
+        }
+    }
+    let mut per_map: HashMap<String, usize> = HashMap::new();
+    for r in &rows {
+        assert_eq!(r.len(), 12, "{r:?}");
+        let e = problems.get(&r[0]).unwrap_or_else(|| panic!("unknown id {}", r[0]));
+        *per_map.entry(r[1].clone()).or_default() += 1;
+        assert!(algos.contains(&r[2].as_str()), "{r:?}");
+        let optimal: f64 = r[6].parse().expect("optimal");
+        assert!((optimal - e.optimal * 39.0).abs() < 1e-6, "optimal = cells x 39: {r:?}");
+        assert!(
+            ["goal", "collision", "step_limit", "stuck", "unreachable"].contains(&r[3].as_str()),
+            "no run fails to start at scale auto: {r:?}"
+        );
+        if r[3] == "goal" {
+            // The car cannot beat the straight line between the cell centres.
+            let (dx, dy) = (
+                f64::from(e.goal.0) - f64::from(e.start.0),
+                f64::from(e.goal.1) - f64::from(e.start.1),
+            );
+            let straight = dx.hypot(dy) * 39.0;
+            let path: f64 = r[5].parse().expect("path");
+            assert!(
+                path >= straight - 0.5 - 1e-6,
+                "path {path} < straight {straight}: {r:?}"
+            );
+        }
+        if r[3] == "collision" {
+            assert_eq!(r[10], "0", "a collision has zero clearance: {r:?}");
+        }
+    }
+    assert_eq!(per_map.len(), 4, "{per_map:?}");
+    assert!(per_map.values().all(|&n| n == 50 * algos.len()), "{per_map:?}");
+}
