@@ -9,10 +9,12 @@
 //! true map plus a one-cell ring outside it (so the map border, which the
 //! sensor sees as a wall, can be remembered too). The decision half of the
 //! loop does not get the raw scan but a perception cast on the built map:
-//! rays all around the car, at the sensor's range and angular resolution,
-//! stopping at the first cell the built map holds occupied. Unknown cells
-//! count as free (the usual free-space assumption), and obstacles seen
-//! earlier stay in view after they leave the field of view.
+//! the sensor's own rays (same field of view, range and spacing), each
+//! stopping at the first cell the built map holds occupied, give the ranges
+//! and points; rays at the same spacing round the rest of the circle add
+//! the remembered obstacle points outside the field of view (points only,
+//! so the ranges keep the sensor's geometry). Unknown cells count as free
+//! (the usual free-space assumption).
 //!
 //! Cost control: the built map and the perception are refreshed when the
 //! car has moved at least half a cell or turned at least half a ray spacing
@@ -72,32 +74,35 @@ impl OnlineMap {
         });
         if due {
             self.known.insert_scan(scan, 1.0);
-            self.perceived = self.perceive(pose, sensor.range);
+            self.perceived = self.perceive(pose, sensor);
             self.refreshed_at = Some(pose);
         }
         &self.perceived
     }
 
-    /// Rays all around `pose` on the built map, `self.rays` of them.
-    fn perceive(&self, pose: Pose, range: f64) -> Scan {
-        let increment = 2.0 * PI / self.rays as f64;
-        let mut ranges = Vec::with_capacity(self.rays);
+    /// The sensor's rays cast on the built map (ranges and points), then
+    /// the rest of the circle at the same spacing (points only: what the car
+    /// remembers outside its field of view).
+    fn perceive(&self, pose: Pose, sensor: &SensorSpec) -> Scan {
+        let in_view = sensor.ray_count();
+        let angle_min = sensor.angle_min();
+        let mut ranges = Vec::with_capacity(in_view);
         let mut points = Vec::new();
-        for k in 0..self.rays {
-            let dir = heading_vector(pose.theta - PI + increment * k as f64);
-            match self.known.cast(pose.position(), dir, range) {
-                Some(d) => {
-                    ranges.push(d);
-                    points.push(pose.position() + dir * d);
-                }
-                None => ranges.push(range),
+        for k in 0..self.rays.max(in_view) {
+            let dir = heading_vector(pose.theta + angle_min + sensor.resolution * k as f64);
+            let hit = self.known.cast(pose.position(), dir, sensor.range);
+            if let Some(d) = hit {
+                points.push(pose.position() + dir * d);
+            }
+            if k < in_view {
+                ranges.push(hit.unwrap_or(sensor.range));
             }
         }
         Scan {
             pose,
-            angle_min: -PI,
-            angle_increment: increment,
-            max_range: range,
+            angle_min,
+            angle_increment: sensor.resolution,
+            max_range: sensor.range,
             ranges,
             points,
         }
@@ -199,7 +204,8 @@ mod tests {
             let probe = *p + (*p - west.position()).normalize() * 1e-6;
             assert!(map.is_occupied_at(probe), "{p:?} is not on an obstacle");
         }
-        assert_eq!(both.ranges.len(), 360);
+        // Ranges keep the sensor's geometry; memory adds points only.
+        assert_eq!((both.ranges.len(), both.angle_min), (181, -PI / 2.0));
     }
 
     #[test]
