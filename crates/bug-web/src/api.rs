@@ -1,0 +1,109 @@
+//! What the `window.bugsim` JavaScript API reports and accepts, kept
+//! platform-neutral so native tests exercise the same code the browser runs.
+//!
+//! Entry points: [`ApiState`] (`bugsim.state()`), [`BugApp::api_state`],
+//! [`BugApp::api_set_algorithm`]. `bugsim.scenario()` is
+//! `Document::to_json`, `bugsim.loadScenario(json)` is
+//! `BugApp::open_scenario_text`, and `start()`, `stop()`, `reset()` are the
+//! Run menu's actions (`web.rs` wires them to JavaScript).
+
+use bug_core::geom::distance;
+use serde::Serialize;
+
+use crate::app::BugApp;
+use crate::document::parse_algorithm;
+
+/// Map size in cells.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct MapSize {
+    /// Width in cells.
+    pub width: u32,
+    /// Height in cells.
+    pub height: u32,
+}
+
+/// The state `bugsim.state()` returns.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ApiState {
+    /// The selected algorithm's CLI name.
+    pub algorithm: String,
+    /// Whether the simulation is stepping.
+    pub running: bool,
+    /// Cycles run (0 before Start).
+    pub steps: u64,
+    /// Path length so far.
+    pub path_length: f64,
+    /// Mode of the last cycle (`idle` before Start), as in traces.
+    pub mode: String,
+    /// `null` while running or before Start; else the CLI report's outcome
+    /// (`goal`, `collision`, `step_limit`, `stuck`, `unreachable`).
+    pub outcome: Option<String>,
+    /// Map size.
+    pub map: MapSize,
+    /// Current car pose [x, y, theta_deg].
+    pub pose: [f64; 3],
+    /// Straight-line distance from the car to the goal.
+    pub distance_to_goal: f64,
+    /// Hit points so far.
+    pub hits: usize,
+    /// Leave points so far.
+    pub leaves: usize,
+    /// The latest error shown, if any.
+    pub error: Option<String>,
+}
+
+impl BugApp {
+    /// The state `bugsim.state()` returns.
+    pub fn api_state(&self) -> ApiState {
+        let map = MapSize {
+            width: self.doc.map.width(),
+            height: self.doc.map.height(),
+        };
+        let (steps, path_length, mode, outcome, pose, hits, leaves) = match self.runner.sim() {
+            Some(sim) => {
+                let r = sim.report();
+                (
+                    sim.steps(),
+                    sim.path_length(),
+                    sim.mode().name().to_string(),
+                    sim.outcome().map(|o| o.name().to_string()),
+                    [sim.pose().x, sim.pose().y, sim.pose().theta.to_degrees()],
+                    r.hits.len(),
+                    r.leaves.len(),
+                )
+            }
+            None => {
+                let s = self.doc.start;
+                (0, 0.0, "idle".to_string(), None, [s.x, s.y, s.theta_deg], 0, 0)
+            }
+        };
+        let here = bug_core::geom::Point::new(pose[0], pose[1]);
+        ApiState {
+            algorithm: self.doc.algorithm.name().to_string(),
+            running: self.runner.is_running(),
+            steps,
+            path_length,
+            mode,
+            outcome,
+            map,
+            pose,
+            distance_to_goal: distance(here, self.doc.goal),
+            hits,
+            leaves,
+            error: self.notices.last_error().map(str::to_string),
+        }
+    }
+
+    /// `bugsim.state()` as JSON text.
+    pub fn api_state_json(&self) -> String {
+        serde_json::to_string(&self.api_state()).unwrap_or_else(|_| "{}".to_string())
+    }
+
+    /// `bugsim.setAlgorithm(name)` with a CLI name; the message names the
+    /// known ones on failure.
+    pub fn api_set_algorithm(&mut self, name: &str) -> Result<(), String> {
+        let kind = parse_algorithm(name).map_err(|e| self.fail(e.to_string()))?;
+        self.set_algorithm(kind);
+        Ok(())
+    }
+}

@@ -1,0 +1,41 @@
+//! The status bar: run state, algorithm, mode, step, path length, distance
+//! to goal, outcome, and the pointer position.
+//!
+//! Entry point: [`status_bar`].
+
+use crate::app::BugApp;
+use crate::run::RunState;
+
+/// Shows the status bar.
+pub fn status_bar(app: &mut BugApp, ui: &mut egui::Ui) {
+    let s = app.api_state();
+    ui.horizontal_wrapped(|ui| {
+        let state = match app.runner.state() {
+            RunState::Idle => "ready".to_string(),
+            RunState::Running => "running".to_string(),
+            RunState::Paused => "paused".to_string(),
+            RunState::Finished(o) => format!("finished: {}", o.name()),
+        };
+        ui.strong(state);
+        ui.separator();
+        ui.label(format!("algorithm {}", s.algorithm));
+        ui.separator();
+        ui.label(format!("mode {}", s.mode));
+        ui.separator();
+        ui.label(format!("step {}", s.steps));
+        ui.separator();
+        ui.label(format!("path {:.2}", s.path_length));
+        ui.separator();
+        ui.label(format!("distance to goal {:.2}", s.distance_to_goal));
+        ui.separator();
+        ui.label(format!("outcome {}", s.outcome.as_deref().unwrap_or("—")));
+        ui.separator();
+        ui.label(format!("H {} L {}", s.hits, s.leaves));
+        if let Some(h) = app.view_cache.hover {
+            ui.separator();
+            ui.label(format!("x {:.1} y {:.1}", h.x, h.y));
+        }
+        ui.separator();
+        ui.label(format!("map {} × {}", s.map.width, s.map.height));
+    });
+}
