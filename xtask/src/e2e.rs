@@ -6,8 +6,10 @@
 //! scenario of each algorithm for the reference numbers, serves the site on a
 //! free loopback port from a thread of this process, and runs the Playwright
 //! tests (`xtask/e2e/app.test.mjs`, node's test runner) in headless Chromium
-//! once per rendering backend: WebGL2 (SwiftShader, the base flags) and
-//! WebGPU (Vulkan on SwiftShader). Screenshots and measurements go to
+//! once per rendering backend: WebGL2 (SwiftShader, the base flags) with the
+//! full suite, and WebGPU (Vulkan on SwiftShader) with the smoke suite —
+//! every test, but runs are watched for seconds instead of to the goal
+//! (`--webgpu-full` waits for them there too). Screenshots and measurements go to
 //! `target/e2e/`. Exits non-zero if any test on any backend fails.
 
 use std::fs;
@@ -56,6 +58,10 @@ pub struct E2eArgs {
     /// Backends to test (repeatable).
     #[arg(long = "backend", value_enum, default_values_t = [Backend::Webgl2, Backend::Webgpu])]
     pub backends: Vec<Backend>,
+    /// Run the full suite on WebGPU too (by default WebGPU runs the smoke
+    /// suite: its SwiftShader frames are too slow to wait for whole runs).
+    #[arg(long)]
+    pub webgpu_full: bool,
     /// Test the site already in target/site instead of building it.
     #[arg(long)]
     pub no_build: bool,
@@ -95,12 +101,18 @@ pub fn run(args: &[String]) -> Result<()> {
 
     let mut failed = Vec::new();
     for backend in &opts.backends {
-        println!("\n=== e2e: {} ===", backend.name());
+        let suite = if *backend == Backend::Webgl2 || opts.webgpu_full {
+            "full"
+        } else {
+            "smoke"
+        };
+        println!("\n=== e2e: {} ({suite} suite) ===", backend.name());
         let status = Command::new("node")
             .current_dir(&e2e_dir)
             .args(["--test", "--test-reporter=spec", "--test-concurrency=1", "app.test.mjs"])
             .env("BUGSIM_URL", &url)
             .env("BUGSIM_BACKEND", backend.name())
+            .env("BUGSIM_SUITE", suite)
             .env("BUGSIM_CHROMIUM", CHROMIUM)
             .env("BUGSIM_OUT", &out_dir)
             .env("BUGSIM_ALGOS", opts.algos.join(","))

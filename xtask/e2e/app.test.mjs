@@ -1,0 +1,258 @@
+// Browser end-to-end tests of bugsim's GUI, run by `cargo xtask e2e` once per
+// backend (BUGSIM_BACKEND = webgl2 | webgpu) in headless Chromium. The tests
+// share one page, in order, like one person's session: load, run the default
+// scenarios, draw a map with the mouse and run it, import a map, import a
+// corrupt file, reload, read the help. Screenshots and measurements go to
+// target/e2e/<backend>-*.
+
+import assert from 'node:assert/strict';
+import { readFileSync, statSync } from 'node:fs';
+import { join } from 'node:path';
+import { after, before, describe, test } from 'node:test';
+import { gzipSync } from 'node:zlib';
+
+import {
+  appUrl,
+  canvasBackend,
+  config,
+  frames,
+  launch,
+  scenario,
+  screenshot,
+  state,
+  waitForApp,
+  waitForState,
+  writeJson,
+} from './lib.mjs';
+import {
+  LINK_RGB,
+  MENU,
+  FILE,
+  calibrate,
+  chooseAlgorithm,
+  clearMap,
+  clickWorld,
+  drag,
+  findColour,
+  key,
+  neutral,
+  pressStart,
+} from './layout.mjs';
+import { decodePng, distinctColours } from './png.mjs';
+import { observeRun, summarise } from './measure.mjs';
+
+/** Chromium asks for /favicon.ico by itself; the page does not, and the site has none. */
+const isFaviconMiss = (text) => text.endsWith('/favicon.ico]');
+
+/** The map of a scenario file as a picture (a base64 PNG, or text rows with `#` = obstacle). */
+function mapPicture(sc) {
+  const { width, height, png_base64: png, rows } = sc.map;
+  if (png) return decodePng(Buffer.from(png, 'base64'));
+  assert.ok(rows, 'the scenario carries its map');
+  const rgba = Buffer.alloc(width * height * 4, 255);
+  rows.forEach((row, r) => [...row].forEach((c, x) => c === '#' && rgba.fill(0, (r * width + x) * 4, (r * width + x) * 4 + 3)));
+  return { width, height, rgba };
+}
+
+/** Whether the world cell containing (x, y) is an obstacle. */
+function occupied(img, [x, y]) {
+  const col = Math.floor(x);
+  const row = img.height - 1 - Math.floor(y);
+  return img.rgba[(row * img.width + col) * 4] < 128;
+}
+
+function obstacleCount(img) {
+  let n = 0;
+  for (let o = 0; o < img.rgba.length; o += 4) if (img.rgba[o] < 128) n++;
+  return n;
+}
+
+/**
+ * On the full suite a run must reach the goal; on the smoke suite (WebGPU,
+ * whose SwiftShader frames are too slow to wait for 20 000 steps) it must
+ * advance and animate for a while, then it is stopped.
+ */
+const full = config.suite === 'full';
+
+async function runAndWatch(page, shot) {
+  const run = await observeRun(page, full ? 600_000 : 15_000);
+  if (!full) await page.evaluate(() => window.bugsim.stop());
+  await screenshot(page, shot);
+  if (!full) {
+    const s = await state(page);
+    assert.ok(s.steps > 0, `the run advanced: ${JSON.stringify(s)}`);
+    assert.ok(run.t.length > 3, 'the view animated');
+  }
+  return run;
+}
+
+describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)`, () => {
+  let session;
+  let page;
+  const measurements = { backend: config.backend, runs: {} };
+
+  before(async () => {
+    session = await launch();
+    page = session.page;
+  });
+
+  after(async () => {
+    writeJson(`${config.backend}-measurements.json`, measurements);
+    await session?.close();
+  });
+
+  test('the page loads with no console errors and draws the window', async () => {
+    const started = Date.now();
+    await page.goto(appUrl());
+    measurements.first_frame_ms = Math.round(await waitForApp(page));
+    measurements.first_frame_wall_ms = Date.now() - started;
+    await frames(page, 10);
+    const png = await screenshot(page, '01-loaded');
+    assert.equal(await canvasBackend(page), config.backend, 'the canvas runs on the backend under test');
+    assert.ok(distinctColours(decodePng(png)) > 20, 'the canvas is not blank');
+    const s = await state(page);
+    assert.deepEqual(s.map, { width: 640, height: 400 });
+    assert.deepEqual(s.pose, [120, 200, 0]);
+    assert.equal(s.outcome, null);
+    assert.equal(s.error, null);
+    const shown = await page.evaluate(() => getComputedStyle(document.getElementById('bugsim-error')).display);
+    assert.equal(shown, 'none', 'no start-up error is shown');
+    const errors = session.errors.filter((e) => !isFaviconMiss(e));
+    assert.deepEqual(errors, [], 'console errors');
+  });
+
+  for (const algo of config.algos) {
+    const what = full ? "reaches the goal with exactly bugsim run's steps and path length" : 'runs and animates';
+    test(`the default scenario of ${algo} ${what}`, async () => {
+      const reference = JSON.parse(readFileSync(join(config.out, `cli-${algo}.json`), 'utf8'));
+      if (full) assert.equal(reference.outcome, 'goal', `bugsim run ends the default ${algo} run with ${reference.outcome}, not goal`);
+      await chooseAlgorithm(page, algo);
+      await key(page, 'r');
+      assert.equal((await state(page)).steps, 0);
+      await pressStart(page);
+      const run = await runAndWatch(page, `02-default-${algo}`);
+      const s = await state(page);
+      measurements.runs[algo] = summarise(run);
+      if (!full) return;
+      assert.equal(s.outcome, reference.outcome, 'outcome in the browser = bugsim run');
+      assert.equal(s.steps, reference.steps, 'steps in the browser = bugsim run');
+      assert.equal(s.path_length, reference.path_length, 'path length in the browser = bugsim run');
+    });
+  }
+
+  test('draw an obstacle and place start and goal with the mouse; each algorithm runs to the goal', async () => {
+    await clearMap(page);
+    let sc = await scenario(page);
+    assert.equal(obstacleCount(mapPicture(sc)), 0, 'Clear map leaves no obstacle');
+    const view = await calibrate(page);
+
+    await key(page, 'g'); // rectangle
+    await drag(page, view, [260, 150], [300, 250]);
+    await key(page, 'b'); // brush
+    await drag(page, view, [480, 330], [600, 330]);
+    sc = await scenario(page);
+    const img = mapPicture(sc);
+    assert.ok(occupied(img, [280, 200]), 'the rectangle is an obstacle');
+    assert.ok(occupied(img, [540, 330]), 'the brush stroke is an obstacle');
+    assert.ok(!occupied(img, [200, 200]) && !occupied(img, [280, 100]), 'around them is free');
+    const cells = obstacleCount(img);
+    assert.ok(cells > 4000 && cells < 7000, `${cells} obstacle cells for a 40 × 100 rectangle and a stroke`);
+
+    await key(page, 's');
+    await drag(page, view, [120, 200], [170, 200], 6);
+    await key(page, 't');
+    await clickWorld(page, view, [440, 200]);
+    sc = await scenario(page);
+    assert.ok(Math.hypot(sc.start.x - 120, sc.start.y - 200) < 1, `start at ${JSON.stringify(sc.start)}`);
+    assert.ok(Math.abs(sc.start.theta_deg) < 2, `heading ${sc.start.theta_deg}° from a drag to the right`);
+    assert.ok(Math.hypot(sc.goal[0] - 440, sc.goal[1] - 200) < 1, `goal at ${JSON.stringify(sc.goal)}`);
+
+    for (const algo of config.algos) {
+      await chooseAlgorithm(page, algo);
+      await key(page, 'r');
+      await pressStart(page);
+      await runAndWatch(page, `03-drawn-${algo}`);
+      const s = await state(page);
+      if (full) assert.equal(s.outcome, 'goal', `${algo} on the drawn map ended with ${s.outcome} after ${s.steps} steps`);
+    }
+  });
+
+  test('import a PNG map through File → Open map…', async () => {
+    await neutral(page);
+    await page.mouse.click(...MENU.file);
+    await frames(page, 3);
+    const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
+    await page.mouse.click(...FILE.openMap);
+    await (await chooser).setFiles(join(config.maps, 'single_box.png'));
+    const s = await waitForState(page, (st) => st.map.width === 400, 'the imported 400 × 240 map', 15_000);
+    assert.deepEqual(s.map, { width: 400, height: 240 });
+    assert.equal(s.error, null);
+    const img = mapPicture(await scenario(page));
+    assert.ok(occupied(img, [200, 120]) && !occupied(img, [100, 120]), 'the box of single_box.png is there');
+    await neutral(page);
+    await screenshot(page, '04-imported');
+  });
+
+  test('a corrupt file dropped on the window shows an error and leaves the map unchanged', async () => {
+    const before = await scenario(page);
+    const bytes = Buffer.from('this is not a PNG picture\n').toString('base64');
+    const transfer = await page.evaluateHandle((b64) => {
+      const dt = new DataTransfer();
+      const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
+      dt.items.add(new File([data], 'corrupt.png', { type: 'image/png' }));
+      return dt;
+    }, bytes);
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      await page.dispatchEvent('#the_canvas_id', type, { dataTransfer: transfer });
+    }
+    const s = await waitForState(page, (st) => st.error !== null, 'an error message', 15_000);
+    assert.match(s.error, /corrupt\.png/, 'the message names the file');
+    await frames(page, 5);
+    await screenshot(page, '05-corrupt');
+    const afterwards = await scenario(page);
+    assert.deepEqual(afterwards.map, before.map, 'the map is unchanged');
+    assert.deepEqual(afterwards.params, before.params, 'the parameters are unchanged');
+  });
+
+  test('after a reload the map and the parameters are still there', async () => {
+    const changed = await scenario(page);
+    changed.params.sensor_range = 140;
+    changed.params.goal_tolerance = 1;
+    await page.evaluate((json) => window.bugsim.loadScenario(json), JSON.stringify(changed));
+    const expected = await scenario(page);
+    assert.equal(expected.params.sensor_range, 140);
+    await neutral(page);
+    await page.reload();
+    await waitForApp(page);
+    await frames(page, 5);
+    const reloaded = await scenario(page);
+    assert.deepEqual(reloaded.map, expected.map, 'the map survives the reload');
+    assert.deepEqual(reloaded.params, expected.params, 'the parameters survive the reload');
+    assert.deepEqual((await state(page)).map, { width: 400, height: 240 });
+    await screenshot(page, '06-reloaded');
+  });
+
+  test('the help opens on F1 and a hyperlink leads to another page with its own #help/ address', async () => {
+    await neutral(page);
+    await key(page, 'F1');
+    await frames(page, 5);
+    assert.match(new URL(page.url()).hash, /^#help\//, 'F1 opens the help at a #help/ address');
+    const contents = new URL(page.url()).hash;
+    const img = decodePng(await screenshot(page, '07-help'));
+    const link = findColour(img, LINK_RGB, [0, 80, 1100, 780]);
+    assert.ok(link, 'the help page shows a hyperlink');
+    await page.mouse.click(link[0], link[1] + 1);
+    await frames(page, 5);
+    const hash = new URL(page.url()).hash;
+    assert.match(hash, /^#help\/[a-z0-9-]+/, `a help page address, got ${hash}`);
+    assert.notEqual(hash, contents, 'the link led to another page');
+    await screenshot(page, '08-help-linked');
+  });
+
+  test('measure the module size', () => {
+    const wasm = readFileSync(config.wasm);
+    measurements.wasm_bytes = statSync(config.wasm).size;
+    measurements.wasm_gzip_bytes = gzipSync(wasm, { level: 9 }).length;
+    assert.ok(measurements.wasm_gzip_bytes < measurements.wasm_bytes);
+  });
+});

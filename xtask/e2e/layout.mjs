@@ -1,0 +1,152 @@
+// Where the GUI's widgets are, and the mouse helpers that use them.
+//
+// egui paints on a canvas, so its menus and buttons are not DOM elements:
+// the tests click at coordinates. The fixed ones below were read off the
+// screenshots at the 1280 × 800 viewport (lib.mjs VIEWPORT) with egui's
+// default font; every action is then checked through `bugsim.state()` or
+// `bugsim.scenario()`, so a changed layout fails a test instead of passing
+// silently. Positions on the map are never fixed: `calibrate` finds the
+// world → screen mapping with the Place-start tool itself.
+
+import { frames, state } from './lib.mjs';
+
+/** The menu bar's titles. */
+export const MENU = { file: [19, 12], run: [53, 12], view: [90, 12], help: [131, 12] };
+/** Rows of an open menu are this far apart. */
+export const ROW = 23;
+/** File menu entries. */
+export const FILE = { newMap: [50, 39], openMap: [50, 62] };
+/** Run menu entries and where their sub-menus open. */
+export const RUN = {
+  algorithm: [78, 39],
+  algorithmSub: { x: 350, firstY: 39 },
+  mapDrawing: [86, 131],
+  clearMap: [338, 232],
+  start: [63, 186],
+};
+/** A spot on the status bar: clicking it focuses the canvas and closes menus. */
+export const NEUTRAL = [600, 790];
+/** The colour egui paints hyperlinks in (the help's links). */
+export const LINK_RGB = [86, 187, 252];
+
+async function click(page, [x, y]) {
+  await page.mouse.click(x, y);
+  await frames(page, 3);
+}
+
+async function hover(page, [x, y]) {
+  await page.mouse.move(x, y, { steps: 4 });
+  await frames(page, 4);
+}
+
+/** Closes menus and gives the canvas the keyboard. */
+export async function neutral(page) {
+  await page.keyboard.press('Escape');
+  await click(page, NEUTRAL);
+}
+
+/** Presses a tool's key (B brush, G rectangle, S start, T goal, …) on the canvas. */
+export async function key(page, k) {
+  await page.keyboard.press(k);
+  await frames(page, 2);
+}
+
+/**
+ * Chooses `name` in Run → Algorithm with the mouse. The entries' order is
+ * the app's, so each is tried top to bottom until the app reports `name`.
+ */
+export async function chooseAlgorithm(page, name) {
+  for (let i = 0; i < 8; i++) {
+    await neutral(page);
+    await click(page, MENU.run);
+    await hover(page, RUN.algorithm);
+    await hover(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY]);
+    await click(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY + i * ROW]);
+    if ((await state(page)).algorithm === name) {
+      await neutral(page);
+      return;
+    }
+  }
+  throw new Error(`Run → Algorithm has no entry that selects ${name}`);
+}
+
+/** Run → Map drawing → Clear map. */
+export async function clearMap(page) {
+  await neutral(page);
+  await click(page, MENU.run);
+  await hover(page, RUN.mapDrawing);
+  await hover(page, [RUN.clearMap[0], RUN.mapDrawing[1]]);
+  await click(page, RUN.clearMap);
+  await neutral(page);
+}
+
+/**
+ * Run → Start. (The tool bar's Start button moves: the bar wraps, and its
+ * slider depends on the tool, so the menu is the stable place to click.)
+ */
+export async function pressStart(page) {
+  await neutral(page);
+  await click(page, MENU.run);
+  await click(page, RUN.start);
+}
+
+/**
+ * The world → screen mapping of the display, found by placing the start
+ * with the mouse at two screen points and reading the pose the app reports
+ * (the view is unrotated: `F` fits it first). The start is left at the
+ * second point; callers place it again.
+ */
+export async function calibrate(page) {
+  await neutral(page);
+  await key(page, 'f');
+  await key(page, 's');
+  const a = [300, 300];
+  const b = [800, 600];
+  await click(page, a);
+  const pa = (await state(page)).pose;
+  await click(page, b);
+  const pb = (await state(page)).pose;
+  const sx = (b[0] - a[0]) / (pb[0] - pa[0]);
+  const sy = (b[1] - a[1]) / (pb[1] - pa[1]);
+  if (!(sx > 0 && sy < 0 && Math.abs(sx + sy) < 0.05 * sx)) {
+    throw new Error(`the start did not follow the mouse: (${a}) → ${pa}, (${b}) → ${pb}`);
+  }
+  return {
+    toScreen: ([x, y]) => [a[0] + (x - pa[0]) * sx, a[1] + (y - pa[1]) * sy],
+    scale: sx,
+  };
+}
+
+/** Drags the left button from world point `from` to `to` in `steps` moves. */
+export async function drag(page, view, from, to, steps = 12) {
+  const [x0, y0] = view.toScreen(from);
+  const [x1, y1] = view.toScreen(to);
+  await page.mouse.move(x0, y0);
+  await frames(page, 2);
+  await page.mouse.down();
+  await frames(page, 2);
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(x0 + ((x1 - x0) * i) / steps, y0 + ((y1 - y0) * i) / steps);
+    await frames(page, 1);
+  }
+  await page.mouse.up();
+  await frames(page, 3);
+}
+
+/** Clicks at world point `p`. */
+export async function clickWorld(page, view, p) {
+  await click(page, view.toScreen(p));
+}
+
+/** The first pixel in reading order whose colour is within `tol` of `rgb`, inside `box` [x0, y0, x1, y1]. */
+export function findColour(img, rgb, box, tol = 12) {
+  const [x0, y0, x1, y1] = box;
+  for (let y = y0; y < Math.min(y1, img.height); y++) {
+    for (let x = x0; x < Math.min(x1, img.width); x++) {
+      const o = (y * img.width + x) * 4;
+      const near = [0, 1, 2].every((c) => Math.abs(img.rgba[o + c] - rgb[c]) <= tol);
+      if (near) return [x, y];
+    }
+  }
+  return null;
+}
