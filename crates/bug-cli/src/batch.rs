@@ -58,8 +58,9 @@ pub struct BatchArgs {
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub sets: Vec<String>,
     /// Step limit per run: this many times the optimal (or straight) length
-    /// in steps, at least 1000 and at most max_steps; 0 keeps max_steps.
-    #[arg(long, default_value_t = 10.0)]
+    /// in steps (turns on the spot take steps too), at least 2000 and at most
+    /// max_steps; 0 keeps max_steps.
+    #[arg(long, default_value_t = 20.0)]
     pub limit_factor: f64,
     /// Worker threads (default: all cores).
     #[arg(long)]
@@ -287,7 +288,7 @@ fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Ro
             .optimal
             .filter(|o| *o > 0.0)
             .unwrap_or_else(|| (p.goal - p.start.position()).norm());
-        let limit = (factor * reference / params.step).ceil().max(1000.0);
+        let limit = (factor * reference / params.step).ceil().max(2000.0);
         params.max_steps = params.max_steps.min(limit as u64);
     }
     let result = catch_unwind(AssertUnwindSafe(|| {

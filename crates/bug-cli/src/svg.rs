@@ -358,12 +358,13 @@ pub fn frame_to_svg(map: &OccupancyGrid, frame: &Frame, opts: &SvgOptions<'_>) -
             r#"<text x="{:.2}" y="{:.2}" font-size="{:.1}" fill="black" stroke="white" stroke-width="3" paint-order="stroke">{}</text>"#,
             u,
             h - u,
-            3.4 * u,
+            3.4 * u.min(4.0),
             xml_escape(text)
         );
     }
     if opts.legend {
-        legend(&mut s, w, u, opts.ghost_label);
+        // Text stays small on large pictures: the legend must not hide the map.
+        legend(&mut s, w, u.min(4.0), opts.ghost_label);
     }
     s.push_str("</svg>\n");
     s
