@@ -32,16 +32,36 @@ const fn step(name: &'static str, program: &'static str, args: &'static [&'stati
 fn steps() -> Vec<Step> {
     vec![
         step("format", "cargo", &["fmt", "--all", "--check"]),
-        step("clippy (native)", "cargo", &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"]),
+        step(
+            "clippy (native)",
+            "cargo",
+            &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"],
+        ),
         step(
             "clippy (wasm32 bug-web)",
             "cargo",
-            &["clippy", "-p", "bug-web", "--target", "wasm32-unknown-unknown", "--", "-D", "warnings"],
+            &[
+                "clippy",
+                "-p",
+                "bug-web",
+                "--target",
+                "wasm32-unknown-unknown",
+                "--",
+                "-D",
+                "warnings",
+            ],
         ),
         step(
             "no_std build of bug-core",
             "cargo",
-            &["build", "-p", "bug-core", "--no-default-features", "--target", "thumbv7em-none-eabihf"],
+            &[
+                "build",
+                "-p",
+                "bug-core",
+                "--no-default-features",
+                "--target",
+                "thumbv7em-none-eabihf",
+            ],
         ),
         step("tests", "cargo", &["test", "--workspace"]),
         Step {
@@ -66,12 +86,20 @@ fn installed_targets() -> Result<String> {
 /// Installs the cross targets if they are missing.
 pub fn ensure_targets() -> Result<()> {
     let have = installed_targets()?;
-    let missing: Vec<&str> = TARGETS.iter().copied().filter(|t| !have.lines().any(|l| l.trim() == *t)).collect();
+    let missing: Vec<&str> = TARGETS
+        .iter()
+        .copied()
+        .filter(|t| !have.lines().any(|l| l.trim() == *t))
+        .collect();
     if missing.is_empty() {
         return Ok(());
     }
     println!("ci: installing rust targets {}", missing.join(", "));
-    let status = Command::new("rustup").arg("target").arg("add").args(&missing).status()?;
+    let status = Command::new("rustup")
+        .arg("target")
+        .arg("add")
+        .args(&missing)
+        .status()?;
     if !status.success() {
         bail!("rustup target add {} failed", missing.join(" "));
     }
