@@ -235,9 +235,10 @@ pub fn show(app: &mut BugApp, ctx: &egui::Context) {
     let mut open = true;
     let mut clicked = None;
     let title = page(&help.page).map_or("Help", |p| p.title);
-    egui::Window::new("Help")
+    egui::Window::new("bugsim help")
         .open(&mut open)
         .default_size([820.0, 560.0])
+        .default_pos([160.0, 96.0])
         .resizable(true)
         .show(ctx, |ui| {
             ui.horizontal(|ui| {

@@ -164,7 +164,7 @@ fn run_menu(app: &mut BugApp, ui: &mut egui::Ui) {
         if ui
             .add_enabled(
                 app.history.can_undo(),
-                egui::Button::new("Undo").shortcut_text(ui.ctx().format_shortcut(&UNDO)),
+                egui::Button::new("Undo map edit").shortcut_text(ui.ctx().format_shortcut(&UNDO)),
             )
             .clicked()
         {
@@ -173,7 +173,7 @@ fn run_menu(app: &mut BugApp, ui: &mut egui::Ui) {
         if ui
             .add_enabled(
                 app.history.can_redo(),
-                egui::Button::new("Redo").shortcut_text(ui.ctx().format_shortcut(&REDO)),
+                egui::Button::new("Redo map edit").shortcut_text(ui.ctx().format_shortcut(&REDO)),
             )
             .clicked()
         {
@@ -201,16 +201,16 @@ fn run_menu(app: &mut BugApp, ui: &mut egui::Ui) {
         }
     });
     ui.separator();
-    if key_button(ui, "Start", "Space").clicked() {
+    if key_button(ui, "Start run", "Space").clicked() {
         let _ = app.start();
     }
-    if key_button(ui, "Stop", "Space").clicked() {
+    if key_button(ui, "Stop (pause)", "Space").clicked() {
         app.stop();
     }
-    if key_button(ui, "Step", ".").clicked() {
+    if key_button(ui, "Step one cycle", ".").clicked() {
         let _ = app.step();
     }
-    if key_button(ui, "Reset", "R").clicked() {
+    if key_button(ui, "Reset to start", "R").clicked() {
         app.reset();
     }
 }

@@ -69,26 +69,30 @@ impl PathPrompt {
             Purpose::Save(_) => "Save as",
         };
         let mut result = PromptResult::Open;
-        egui::Window::new(title).collapsible(false).show(ctx, |ui| {
-            ui.label("Path:");
-            let r = ui.add(egui::TextEdit::singleline(&mut self.path).desired_width(420.0));
-            let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-            if let Some(e) = &self.error {
-                ui.colored_label(egui::Color32::RED, e);
-            }
-            ui.horizontal(|ui| {
-                let ok = match self.purpose {
-                    Purpose::Open(_) => "Open",
-                    Purpose::Save(_) => "Save",
-                };
-                if ui.button(ok).clicked() || enter {
-                    result = self.confirm(notices);
+        egui::Window::new(title)
+            .collapsible(false)
+            .pivot(egui::Align2::CENTER_CENTER)
+            .default_pos(ctx.content_rect().center())
+            .show(ctx, |ui| {
+                ui.label("Path:");
+                let r = ui.add(egui::TextEdit::singleline(&mut self.path).desired_width(420.0));
+                let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+                if let Some(e) = &self.error {
+                    ui.colored_label(egui::Color32::RED, e);
                 }
-                if ui.button("Cancel").clicked() {
-                    result = PromptResult::Closed;
-                }
+                ui.horizontal(|ui| {
+                    let ok = match self.purpose {
+                        Purpose::Open(_) => "Open",
+                        Purpose::Save(_) => "Save",
+                    };
+                    if ui.button(ok).clicked() || enter {
+                        result = self.confirm(notices);
+                    }
+                    if ui.button("Cancel").clicked() {
+                        result = PromptResult::Closed;
+                    }
+                });
             });
-        });
         result
     }
 

@@ -30,6 +30,9 @@ fn file_menu_new_map_and_saves() {
     assert!(h.state().new_map.is_none());
 
     menu_click(&mut h, "File", "Save map (PNG)");
+    assert!(shows(&h, "Path:"), "natively a path prompt asks where");
+    h.get_by_label("Cancel").click();
+    frames(&mut h, 2);
     let (name, png) = h.state().files.last_saved.clone().expect("saved");
     assert_eq!(name, "map.png");
     let back = bug_core::io::load_image_map_bytes(&png, "map.png", 8192).expect("a PNG");
@@ -58,7 +61,8 @@ fn file_menu_open_prompts_read_files_and_exports_need_a_run() {
     assert!(shows(&h, "There is no run to export yet"), "an error banner explains");
     assert!(h.state().files.last_saved.is_none());
 
-    // A short go-to-goal run, then both exports.
+    // A short go-to-goal run on an empty map, then both exports.
+    h.state_mut().doc.map = bug_web::document::blank_map(640, 400).expect("map");
     h.state_mut().doc.algorithm = AlgorithmKind::GoToGoal;
     h.state_mut().doc.params.step = 2.0;
     let doc = h.state().doc.clone();
@@ -70,19 +74,29 @@ fn file_menu_open_prompts_read_files_and_exports_need_a_run() {
     let v: serde_json::Value = serde_json::from_slice(&json).expect("json");
     assert_eq!(v["outcome"], "goal");
     assert_eq!(v["steps"], report.steps);
+    h.get_by_label("Cancel").click();
+    frames(&mut h, 2);
     menu_click(&mut h, "File", "Export run trace (CSV)");
     let (name, csv) = h.state().files.last_saved.clone().expect("saved");
     assert_eq!(name, "trace.csv");
     assert!(csv.starts_with(b"step,x,y,theta_deg,mode\n0,120,200,0,"));
+    h.get_by_label("Cancel").click();
+    frames(&mut h, 2);
 
+    // The screenshot is requested; where the harness delivers one, it is saved.
+    let requested = |h: &egui_kittest::Harness<'_, bug_web::BugApp>| {
+        h.state().screenshot_pending || h.state().files.saved.last().map(String::as_str) == Some("bugsim.png")
+    };
     menu_click(&mut h, "File", "Export picture (PNG)");
-    assert!(h.state().screenshot_pending, "a screenshot of the view is requested");
+    assert!(requested(&h), "a screenshot of the view is requested");
     h.state_mut().screenshot_pending = false;
+    h.state_mut().files.saved.clear();
+    if h.query_by_label("Cancel").is_some() {
+        h.get_by_label("Cancel").click();
+        frames(&mut h, 2);
+    }
     menu_click(&mut h, "File", "Print…");
-    assert!(
-        h.state().screenshot_pending,
-        "natively Print exports the picture to print"
-    );
+    assert!(requested(&h), "natively Print exports the picture to print");
 }
 
 #[test]
@@ -120,18 +134,18 @@ fn run_menu_algorithms_start_stop_step_reset() {
         assert_eq!(h.state().doc.algorithm, kind, "{}", kind.name());
     }
     h.state_mut().doc.algorithm = AlgorithmKind::GoToGoal;
-    menu_click(&mut h, "Run", "Step");
+    menu_click(&mut h, "Run", "Step one cycle");
     assert_eq!(h.state().runner.state(), RunState::Paused);
     assert_eq!(h.state().api_state().steps, 1);
-    menu_click(&mut h, "Run", "Start");
+    menu_click(&mut h, "Run", "Start run");
     assert!(h.state().runner.is_running() || matches!(h.state().runner.state(), RunState::Finished(_)));
-    menu_click(&mut h, "Run", "Stop");
+    menu_click(&mut h, "Run", "Stop (pause)");
     assert!(!h.state().runner.is_running());
     let steps = h.state().api_state().steps;
     assert!(steps > 1, "frames ran steps while running");
     frames(&mut h, 3);
     assert_eq!(h.state().api_state().steps, steps, "stopped: no more steps");
-    menu_click(&mut h, "Run", "Reset");
+    menu_click(&mut h, "Run", "Reset to start");
     assert_eq!(h.state().runner.state(), RunState::Idle);
     assert_eq!(h.state().api_state().steps, 0);
 }
@@ -172,9 +186,9 @@ fn run_menu_dialogs_tools_and_start_goal() {
     }
     submenu_click(&mut h, "Run", "Map drawing", "Clear map");
     assert!(h.state().doc.map.cells().iter().all(|&c| !c), "cleared");
-    submenu_click(&mut h, "Run", "Map drawing", "Undo");
+    submenu_click(&mut h, "Run", "Map drawing", "Undo map edit");
     assert_eq!(h.state().doc.map, bug_web::document::default_map(), "undo restores");
-    submenu_click(&mut h, "Run", "Map drawing", "Redo");
+    submenu_click(&mut h, "Run", "Map drawing", "Redo map edit");
     assert!(h.state().doc.map.cells().iter().all(|&c| !c), "redo clears again");
 
     submenu_click(&mut h, "Run", "Start and goal", "Place start (click, drag for heading)");
@@ -236,14 +250,20 @@ fn help_menu_opens_the_sections_and_links_navigate() {
     assert!(h.state().help.open);
     assert_eq!(h.state().help.page, "contents");
     for (id, title) in bug_web::help::SECTIONS {
+        // Close the help window first: its contents tree names the sections too.
+        h.state_mut().help.close();
+        frames(&mut h, 1);
         menu_click(&mut h, "Help", title);
         assert_eq!(h.state().help.page, *id);
     }
+    h.state_mut().help.close();
+    frames(&mut h, 1);
     menu_click(&mut h, "Help", "Help contents");
     // Follow a hyperlink in the page text.
-    h.get_by_label("Your first run").click();
+    // "the seven blocks" is a link of the contents page (the tree says "The seven blocks").
+    h.get_by_label("the seven blocks").click();
     frames(&mut h, 2);
-    assert_eq!(h.state().help.page, "first-run");
+    assert_eq!(h.state().help.page, "blocks");
     h.get_by_label("Back").click();
     frames(&mut h, 2);
     assert_eq!(h.state().help.page, "contents");
@@ -255,9 +275,9 @@ fn tool_bar_has_the_patent_tools() {
     for label in [
         "Save", "Print", "Export", "Zoom +", "Zoom −", "Fit", "Pan", "Rotate", "Mark",
     ] {
-        assert!(h.query_by_label(label).is_some(), "tool bar entry {label}");
+        assert!(h.query_all_by_label(label).next().is_some(), "tool bar entry {label}");
     }
-    h.get_by_label("Mark").click();
+    h.get_all_by_label("Mark").next().expect("the tool bar's Mark").click();
     frames(&mut h, 2);
     assert_eq!(h.state().settings.tool, Tool::Mark);
     click_world(&mut h, Point::new(300.0, 100.0));
@@ -278,6 +298,6 @@ fn tool_bar_has_the_patent_tools() {
         "Leave point L",
         "Collision",
     ] {
-        assert!(h.query_by_label(label).is_some(), "legend entry {label}");
+        assert!(h.query_all_by_label(label).next().is_some(), "legend entry {label}");
     }
 }

@@ -9,7 +9,7 @@ use bug_core::prelude::*;
 use bug_web::BugApp;
 use egui::{Event, PointerButton, Pos2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable as _;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
 
 /// The window size of every test.
 pub const SIZE: egui::Vec2 = egui::vec2(1400.0, 900.0);
@@ -85,10 +85,16 @@ pub fn open_menu(h: &mut Harness<'_, BugApp>, menu: &str) {
 
 /// Clicks the widget labelled `label` drawn last (a menu entry over a
 /// tool-bar button of the same name).
+/// A menu entry with a shortcut is labelled "entry shortcut".
 pub fn click_last(h: &mut Harness<'_, BugApp>, label: &str) {
+    let prefix = format!("{label} ");
     let node = h
-        .get_all_by_label(label)
-        .last()
+        .get_all_by_label_contains(label)
+        .rfind(|n| {
+            n.accesskit_node()
+                .label()
+                .is_some_and(|l| l == label || l.starts_with(&prefix))
+        })
         .unwrap_or_else(|| panic!("no widget labelled {label}"));
     node.click();
     frames(h, 2);
