@@ -173,16 +173,16 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
         "bugsim bench on default.png, patent defaults ({}, {cpus} cpus, one thread)",
         std::env::consts::ARCH
     );
-    println!("{:<44} {:>14}", "figure", "per second");
-    println!("{:<44} {:>14.0}", "rays (180-ray fans, range 150)", rays);
+    println!("{:<50} {:>14}", "figure", "per second");
+    println!("{:<50} {:>14.0}", "rays (180-ray fans, range 150)", rays);
     println!(
-        "{:<44} {:>14.0}",
+        "{:<50} {:>14.0}",
         format!("steps ({}, {})", step_kind.name(), mode.name()),
         steps
     );
     for (name, v) in &runs {
         println!(
-            "{:<44} {:>14.2}",
+            "{:<50} {:>14.2}",
             format!("runs ({name}, default scenario, step 1.0)"),
             v.as_f64().unwrap_or(0.0)
         );
