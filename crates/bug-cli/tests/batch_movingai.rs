@@ -85,3 +85,49 @@ fn four_movingai_maps_fifty_problems_each_every_algorithm() {
     assert_eq!(per_map.len(), 4, "{per_map:?}");
     assert!(per_map.values().all(|&n| n == 50 * algos.len()), "{per_map:?}");
 }
+
+#[test]
+fn every_real_scen_file_parses_and_its_problems_sit_on_free_cells() {
+    let Some(data) = shared_data("every_real_scen_file_parses_and_its_problems_sit_on_free_cells") else {
+        return;
+    };
+    // Problem counts from SOURCES.md.
+    let counts = [
+        ("arena.map.scen", 160),
+        ("den312d.map.scen", 320),
+        ("lak303d.map.scen", 1060),
+        ("den520d.map.scen", 888),
+        ("ht_chantry.map.scen", 470),
+        ("Berlin_0_256.map.scen", 930),
+        ("Paris_0_256.map.scen", 980),
+        ("32room_000.map.scen", 1900),
+        ("maze512-32-0.map.scen", 5760),
+        ("random512-10-0.map.scen", 1670),
+        ("AR0011SR.map.scen", 1280),
+        ("room-64-64-8-random-1.scen", 1000),
+        ("maze-32-32-4-random-1.scen", 395),
+    ];
+    let dir = data.join("movingai/scen");
+    for (name, count) in counts {
+        let path = dir.join(name);
+        let scen = load_scen(&path).expect("real .scen parses");
+        assert_eq!(scen.entries.len(), count, "{name}");
+        let map_path = bug_core::io::find_scen_map(&path, &scen.entries[0], &[]).expect("map beside, in ../maps");
+        let map = bug_core::io::load_movingai_map(&map_path).expect("map parses");
+        for e in &scen.entries {
+            assert_eq!(
+                (e.map_width, e.map_height),
+                (map.width(), map.height()),
+                "{name}:{}",
+                e.line
+            );
+            for (x, y) in [e.start, e.goal] {
+                assert!(
+                    !map.is_occupied(i64::from(x), i64::from(y)),
+                    "{name}:{}: ({x}, {y}) blocked",
+                    e.line
+                );
+            }
+        }
+    }
+}
