@@ -17,6 +17,8 @@ pub enum MapCommand {
     Convert(ConvertArgs),
     /// Print a map's size, free share and connected free regions.
     Info(InfoArgs),
+    /// Build a map from laser scans at known poses (CARMEN, JSON or CSV log).
+    FromScans(crate::scans::FromScansArgs),
 }
 
 /// Arguments of `map convert`.
@@ -46,6 +48,7 @@ pub fn execute(cmd: &MapCommand) -> Result<()> {
     match cmd {
         MapCommand::Convert(a) => convert(a),
         MapCommand::Info(a) => info(a),
+        MapCommand::FromScans(a) => crate::scans::execute(a),
     }
 }
 
