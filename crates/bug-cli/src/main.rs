@@ -8,10 +8,12 @@ mod batch;
 mod bench;
 mod common;
 mod demo;
+mod hil;
 mod mapcmd;
 mod render;
 mod results;
 mod run;
+mod scans;
 mod svg;
 
 use std::process::ExitCode;
@@ -39,6 +41,10 @@ enum Command {
     Demo(demo::DemoArgs),
     /// Throughput figures: rays, steps and runs per second.
     Bench(bench::BenchArgs),
+    /// Hardware in the loop: answer a robot's scans with commands (docs/hil.md).
+    Hil(hil::HilArgs),
+    /// Play a CARMEN or JSON/CSV scan log into a `bugsim hil` server.
+    HilReplay(hil::replay::ReplayArgs),
     /// Map tools: convert between formats, print information.
     #[command(subcommand)]
     Map(mapcmd::MapCommand),
@@ -61,6 +67,8 @@ fn main() -> ExitCode {
         Command::Render(args) => render::execute(args),
         Command::Demo(args) => demo::execute(args),
         Command::Bench(args) => bench::execute(args),
+        Command::Hil(args) => hil::execute(args),
+        Command::HilReplay(args) => hil::replay::execute(args),
         Command::Map(cmd) => mapcmd::execute(cmd),
     };
     match result {
