@@ -196,12 +196,16 @@ fn caption(r: &Report, step: u64, done: bool) -> String {
 /// Runs `scenario` to the end, writing the pictures `pics` asks for; keeps
 /// a trace when `trace` is set. Returns the report and the trace.
 pub fn drive(scenario: Scenario, pics: &PictureArgs, trace: bool) -> Result<(Report, Option<Trace>)> {
-    let zoom = pics.zoom_for(&scenario.map)?;
+    drive_sim(Simulation::new(scenario).map_err(|e| anyhow!("{e}"))?, pics, trace)
+}
+
+/// As [`drive`], for a simulation the caller set up (e.g. online sensing).
+pub fn drive_sim(mut sim: Simulation, pics: &PictureArgs, trace: bool) -> Result<(Report, Option<Trace>)> {
+    let zoom = pics.zoom_for(sim.map())?;
     if pics.every == Some(0) || pics.gif_every == Some(0) {
         bail!("--every and --gif-every must be at least 1");
     }
-    let body = scenario.params.body();
-    let mut sim = Simulation::new(scenario).map_err(|e| anyhow!("{e}"))?;
+    let body = sim.params().body();
     if trace {
         sim = sim.with_trace();
     }
@@ -283,6 +287,10 @@ pub fn drive(scenario: Scenario, pics: &PictureArgs, trace: bool) -> Result<(Rep
 
 /// `render`/`run` tail: run with pictures, print and save the report.
 pub fn run_and_report(scenario: Scenario, args: &RunArgs, map_name: &str) -> Result<()> {
-    let (report, trace) = drive(scenario, &args.pictures, args.trace.is_some())?;
+    let mut sim = Simulation::new(scenario).map_err(|e| anyhow!("{e}"))?;
+    if args.online {
+        sim = sim.with_online().map_err(|e| anyhow!("{e}"))?;
+    }
+    let (report, trace) = drive_sim(sim, &args.pictures, args.trace.is_some())?;
     print_and_save(args, map_name, &report, trace.as_ref())
 }

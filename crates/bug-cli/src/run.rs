@@ -58,6 +58,10 @@ pub struct RunArgs {
     /// Keep every Nth step in the trace.
     #[arg(long, default_value_t = 1)]
     pub trace_every: u64,
+    /// Online sensing: the car starts knowing nothing and plans only on the
+    /// map built from its own scans; the summary adds the revealed share.
+    #[arg(long)]
+    pub online: bool,
     /// Pictures of the run.
     #[command(flatten)]
     pub pictures: PictureArgs,
@@ -108,7 +112,11 @@ pub fn execute(args: &RunArgs) -> Result<()> {
 
 /// Prints the summary line and writes the JSON report and CSV trace.
 pub fn print_and_save(args: &RunArgs, map_name: &str, report: &Report, trace: Option<&Trace>) -> Result<()> {
-    println!("{}", summary_line(map_name, report));
+    let mut line = summary_line(map_name, report);
+    if let Some(r) = report.revealed {
+        line.push_str(&format!(", revealed {:.1} % of the map", 100.0 * r));
+    }
+    println!("{line}");
     if let Some(path) = &args.json {
         write_text(path, &(serde_json::to_string_pretty(report)? + "\n"))?;
     }
