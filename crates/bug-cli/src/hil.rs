@@ -44,14 +44,23 @@ pub struct HilArgs {
     /// simulated trajectory from there to the goal.
     #[arg(long)]
     pub map: Option<PathBuf>,
+    /// Parameter units per client unit: e.g. 40 for a robot in metres with
+    /// the patent's parameters (2.5 cm per unit). Lengths in are multiplied
+    /// by it, lengths out divided.
+    #[arg(long, default_value_t = 1.0)]
+    pub scale: f64,
 }
 
 /// Runs `bugsim hil`.
 pub fn execute(args: &HilArgs) -> Result<()> {
+    if !(args.scale.is_finite() && args.scale > 0.0) {
+        bail!("--scale {}: must be positive", args.scale);
+    }
     let config = Config {
         algorithm: parse_algorithm(&args.algo)?,
         params: load_params(args.params.as_deref(), &args.sets)?,
         map: args.map.as_deref().map(load_map).transpose()?.map(Arc::new),
+        scale: args.scale,
     };
     if args.stdio {
         let stdin = std::io::stdin();
@@ -93,6 +102,10 @@ fn connection(stream: TcpStream, config: Config) {
         .peer_addr()
         .map_or_else(|_| "unknown peer".to_string(), |p| p.to_string());
     eprintln!("bugsim hil: {peer} connected");
+    // One short line each way per cycle: send at once, no Nagle delay.
+    if let Err(e) = stream.set_nodelay(true) {
+        eprintln!("bugsim hil: {peer}: cannot disable Nagle's algorithm: {e}");
+    }
     let result = stream
         .try_clone()
         .map_err(|e| anyhow!(e))

@@ -13,28 +13,6 @@ use std::process::{Child, Stdio};
 use common::*;
 use serde_json::{Value, json};
 
-/// The patent's proportions at 2.5 cm per map unit, for a robot in metres
-/// (the parameter file docs/hil.md shows).
-const METRES: &str = "walk_distance = 7.0
-car_length = 0.75
-car_width = 0.6
-sensor_range = 8.0
-step = 0.05
-small_arc_radius = 0.6
-large_arc_radius = 0.65
-rect_length = 2.0
-rect_width = 1.3
-min_turn_radius = 1.5
-tentacle_length = 3.0
-tentacle_spacing = 0.05
-small_rect_width = 0.8
-large_rect_width = 0.95
-rect_antenna_length = 1.625
-straight_distance = 0.5
-leave_margin = 0.025
-goal_tolerance = 0.1
-";
-
 /// A running `bugsim hil --listen 127.0.0.1:0`, killed on drop.
 struct Server {
     child: Child,
@@ -72,6 +50,7 @@ impl Server {
     fn connect(&self) -> Client {
         let stream = TcpStream::connect(&self.addr).expect("connect");
         stream.set_read_timeout(Some(Duration::from_secs(30))).expect("timeout");
+        stream.set_nodelay(true).expect("nodelay");
         Client {
             reader: BufReader::new(stream.try_clone().expect("clone")),
             writer: stream,
@@ -376,14 +355,9 @@ fn hil_replay_plays_the_real_intel_log() {
     let Some(data) = shared_data("hil_replay_plays_the_real_intel_log") else {
         return;
     };
-    let t = tempfile::tempdir().expect("tempdir");
-    let params = write(t.path(), "metres.toml", METRES);
-    let server = Server::start(&[
-        "--algo",
-        "polyline-bug",
-        "--params",
-        params.to_str().expect("utf-8 path"),
-    ]);
+    // The log is in metres; --scale 40 runs the patent's parameters at
+    // 2.5 cm per unit (a 0.75 m × 0.6 m car, a 3.75 m sensor).
+    let server = Server::start(&["--algo", "polyline-bug", "--scale", "40", "--set", "step=2"]);
     let log = data.join("carmen/intel-corrected.log");
     let o = run_in(
         &data,
@@ -402,5 +376,9 @@ fn hil_replay_plays_the_real_intel_log() {
     let commands = out.lines().filter(|l| l.contains("\"type\":\"command\"")).count();
     assert_eq!(commands, 91, "910 scans, every 10th");
     assert!(!out.contains("\"type\":\"error\""), "{out}");
+    // Commands come back in metres: a turn of at most max_turn, or 5 cm.
+    let first: Value = serde_json::from_str(out.lines().nth(1).expect("a command")).expect("json");
+    assert_eq!(first["step"], 0.05, "{first}");
+    assert_ne!(first["motion"], "stop", "{first}");
     println!("{}", stderr(&o));
 }

@@ -2,6 +2,12 @@
 //! JSON object per line each way. [`Session`] turns each client line into
 //! its reply lines with bug-core's [`Pilot`] — the same antenna, tentacle and
 //! decision blocks as the simulation.
+//!
+//! Units: the client speaks its own length unit (metres, say); the server
+//! multiplies every incoming length by [`Config::scale`] k — the patent's
+//! p_W = k·R(θ)·p_A + t_A with the client's frame as A — to reach the
+//! parameters' units, and divides every outgoing length by k. Angles are
+//! radians both ways.
 
 use alloc::sync::Arc;
 
@@ -145,6 +151,9 @@ pub struct Config {
     pub params: Params,
     /// Map for the `trajectory` reply, if the server was given one.
     pub map: Option<Arc<OccupancyGrid>>,
+    /// Parameter units per client unit (1: the client speaks the
+    /// parameters' units).
+    pub scale: f64,
 }
 
 #[derive(Debug)]
@@ -198,7 +207,7 @@ impl Session {
             ClientMessage::Hello(h) => self.hello(h),
             ClientMessage::Scan(s) => self.scan(s).map(|c| vec![Reply::Command(c)]),
             ClientMessage::Pose(p) => {
-                let pose = pose(p.pose)?;
+                let pose = pose(p.pose, self.config.scale)?;
                 let e = self.episode.as_mut().ok_or("no episode: send hello first")?;
                 e.odometry = Some(pose);
                 Ok(Vec::new())
@@ -213,8 +222,9 @@ impl Session {
                 h.version
             ));
         }
-        let goal = Point::new(finite("goal x", h.goal[0])?, finite("goal y", h.goal[1])?);
-        let start = h.start.map(pose).transpose()?;
+        let k = self.config.scale;
+        let goal = Point::new(finite("goal x", h.goal[0])? * k, finite("goal y", h.goal[1])? * k);
+        let start = h.start.map(|s| pose(s, k)).transpose()?;
         let p = &self.config.params;
         self.episode = Some(Episode {
             pilot: Pilot::new(self.config.algorithm, p, goal),
@@ -226,10 +236,10 @@ impl Session {
         let mut replies = vec![Reply::Ready {
             version: VERSION,
             algorithm: self.config.algorithm.name(),
-            goal: [goal.x, goal.y],
-            step: p.step,
+            goal: [goal.x / k, goal.y / k],
+            step: p.step / k,
             max_turn: p.turn_per_step(),
-            sensor_range: p.sensor_range,
+            sensor_range: p.sensor_range / k,
         }];
         if let (Some(start), Some(map)) = (start, &self.config.map) {
             replies.push(self.trajectory(map, start, goal));
@@ -250,27 +260,29 @@ impl Session {
             }
         };
         let report = sim.run();
+        let k = self.config.scale;
         let rows = sim.trace().map_or(&[][..], |t| &t.rows[..]);
         let every = rows.len().div_ceil(MAX_TRAJECTORY).max(1);
         let mut poses: Vec<[f64; 3]> = rows
             .iter()
             .step_by(every)
-            .map(|r| [r.pose.x, r.pose.y, r.pose.theta])
+            .map(|r| [r.pose.x / k, r.pose.y / k, r.pose.theta])
             .collect();
         if let Some(last) = rows.last()
             && (rows.len() - 1) % every != 0
         {
-            poses.push([last.pose.x, last.pose.y, last.pose.theta]);
+            poses.push([last.pose.x / k, last.pose.y / k, last.pose.theta]);
         }
         Reply::Trajectory {
             outcome: report.outcome.name(),
-            path_length: report.path_length,
+            path_length: report.path_length / k,
             poses,
         }
     }
 
     fn scan(&mut self, s: ScanMessage) -> Result<Command, String> {
-        let given = s.pose.map(pose).transpose()?;
+        let k = self.config.scale;
+        let given = s.pose.map(|p| pose(p, k)).transpose()?;
         let angle_min = finite("angle_min", s.angle_min)?;
         let angle_increment = finite("angle_increment", s.angle_increment)?;
         if s.ranges.is_empty() || s.ranges.len() > MAX_RANGES {
@@ -291,8 +303,8 @@ impl Session {
             step: p.step,
             max_turn: p.turn_per_step(),
         };
-        let cutoff = s.max_range.map_or(p.sensor_range, |m| m.min(p.sensor_range));
-        let ranges = s.ranges.iter().map(|r| r.unwrap_or(f64::NAN)).collect();
+        let cutoff = s.max_range.map_or(p.sensor_range, |m| (m * k).min(p.sensor_range));
+        let ranges = s.ranges.iter().map(|r| r.map_or(f64::NAN, |r| r * k)).collect();
         let scan = Scan::from_ranges(pose, angle_min, angle_increment, cutoff, ranges);
         let mut events = Vec::new();
         let decision = if e.outcome.is_some() {
@@ -300,7 +312,7 @@ impl Session {
         } else if distance(pose.position(), e.goal) <= p.goal_tolerance {
             e.outcome = Some(Outcome::Goal);
             events.push(EventMessage::Goal {
-                point: [e.goal.x, e.goal.y],
+                point: [e.goal.x / k, e.goal.y / k],
             });
             Decision::finish(Outcome::Goal)
         } else {
@@ -310,8 +322,12 @@ impl Session {
         };
         for ev in &decision.events {
             events.push(match *ev {
-                Event::Hit(h) => EventMessage::Hit { point: [h.x, h.y] },
-                Event::Leave(l) => EventMessage::Leave { point: [l.x, l.y] },
+                Event::Hit(h) => EventMessage::Hit {
+                    point: [h.x / k, h.y / k],
+                },
+                Event::Leave(l) => EventMessage::Leave {
+                    point: [l.x / k, l.y / k],
+                },
             });
         }
         let motion = if decision.finish.is_some() {
@@ -324,7 +340,7 @@ impl Session {
             seq: e.seq,
             motion: motion_name(motion),
             radius: match motion {
-                Motion::Arc { radius, .. } => Some(radius),
+                Motion::Arc { radius, .. } => Some(radius / k),
                 _ => None,
             },
             direction: match motion {
@@ -334,8 +350,8 @@ impl Session {
                 _ => None,
             },
             angle: bug_core::geom::wrap_angle(next.pose.theta - pose.theta),
-            speed: next.travelled,
-            step: p.step,
+            speed: next.travelled / k,
+            step: p.step / k,
             mode: if motion == Motion::Stop {
                 Mode::Stopped.name()
             } else {
@@ -343,7 +359,7 @@ impl Session {
             },
             events,
             outcome: e.outcome.map(Outcome::name),
-            next_pose: [next.pose.x, next.pose.y, next.pose.theta],
+            next_pose: [next.pose.x / k, next.pose.y / k, next.pose.theta],
         })
     }
 }
@@ -365,10 +381,11 @@ fn finite(what: &str, v: f64) -> Result<f64, String> {
     }
 }
 
-fn pose(p: [f64; 3]) -> Result<Pose, String> {
+/// A client pose [x, y, θ] in parameter units (x and y times `k`).
+fn pose(p: [f64; 3], k: f64) -> Result<Pose, String> {
     Ok(Pose::new(
-        finite("pose x", p[0])?,
-        finite("pose y", p[1])?,
+        finite("pose x", p[0])? * k,
+        finite("pose y", p[1])? * k,
         finite("pose theta", p[2])?,
     ))
 }

@@ -67,6 +67,7 @@ pub fn execute(args: &ReplayArgs) -> Result<()> {
     };
     let stream = TcpStream::connect(&args.connect).with_context(|| format!("cannot connect to {}", args.connect))?;
     stream.set_read_timeout(Some(REPLY_TIMEOUT)).context("socket")?;
+    stream.set_nodelay(true).context("socket")?;
     let mut reader = BufReader::new(stream.try_clone().context("socket")?);
     let mut writer = stream;
     let mut tally = Tally::default();

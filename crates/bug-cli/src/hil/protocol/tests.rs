@@ -7,6 +7,7 @@ fn session(kind: AlgorithmKind, params: Params) -> Session {
         algorithm: kind,
         params,
         map: None,
+        scale: 1.0,
     })
 }
 
@@ -246,4 +247,32 @@ fn ten_thousand_random_and_truncated_lines_never_panic_and_bad_ones_are_reported
     }
     eprintln!("hil fuzz: {errors} errors ({must_fail} lines that were not JSON), {commands} commands");
     assert!(errors >= must_fail && must_fail > 5_000);
+}
+
+#[test]
+fn scale_converts_client_units_both_ways() {
+    // A client in metres, 40 parameter units per metre: the same decision
+    // as a client in parameter units, its lengths divided by 40.
+    let params = Params {
+        step: 1.0,
+        ..Params::default()
+    };
+    let mut units = session(AlgorithmKind::GoToGoal, params.clone());
+    let mut metres = Session::new(Config {
+        algorithm: AlgorithmKind::GoToGoal,
+        params,
+        map: None,
+        scale: 40.0,
+    });
+    one(&mut units, r#"{"type":"hello","version":1,"goal":[400,200]}"#);
+    let ready = one(&mut metres, r#"{"type":"hello","version":1,"goal":[10,5]}"#);
+    assert_eq!(
+        (ready["goal"].clone(), ready["step"].as_f64()),
+        (serde_json::json!([10.0, 5.0]), Some(1.0 / 40.0))
+    );
+    let a = one(&mut units, &scan_line([100.0, 200.0, 0.0], &[Some(40.0)]));
+    let b = one(&mut metres, &scan_line([2.5, 5.0, 0.0], &[Some(1.0)]));
+    assert_eq!(a["motion"], b["motion"]);
+    assert_eq!(b["speed"].as_f64(), a["speed"].as_f64().map(|s| s / 40.0));
+    assert_eq!(b["next_pose"], serde_json::json!([101.0 / 40.0, 5.0, 0.0]));
 }
