@@ -16,7 +16,9 @@
 //! - `ODOM x y θ tv rv accel [ipc_time host logger_time]`: odometry.
 //! - `TRUEPOS true_x true_y true_θ odom_x odom_y odom_θ [...]`: a corrected
 //!   (ground-truth) pose beside the odometry pose of the same instant.
-//! - `PARAM name value [...]`: `robot_front_laser_max` gives the max range.
+//! - `PARAM name value [...]`: `robot_front_laser_max` gives the max range
+//!   ([`ScanLog::no_return`](super::scanfile::ScanLog::no_return)); without
+//!   it, the log's saturation value (its largest reading) stands in.
 //!
 //! Each scan takes the laser's own pose fields (x y θ of FLASER, laser_x
 //! laser_y laser_θ of ROBOTLASER1). Pose-corrected logs (the `-corrected`
@@ -305,7 +307,7 @@ pub(super) fn parse_into(text: &str, out: &mut Collector<'_>) -> Result<(), IoEr
                     && v.is_finite()
                     && v > 0.0
                 {
-                    out.log.declared_max_range = Some(v);
+                    out.log.no_return = Some(v);
                 } else {
                     out.log.ignored += 1;
                 }
@@ -313,6 +315,9 @@ pub(super) fn parse_into(text: &str, out: &mut Collector<'_>) -> Result<(), IoEr
             Ok(CarmenRecord::Other) => out.log.ignored += 1,
             Err(message) => out.bad(line, message)?,
         }
+    }
+    if out.log.no_return.is_none() {
+        out.log.no_return = out.log.saturation_range();
     }
     Ok(())
 }

@@ -109,22 +109,21 @@ pub struct ScanLog {
     pub ignored: usize,
     /// Lines in the file.
     pub lines: usize,
-    /// The laser's max range, when the log declares one (CARMEN
-    /// `PARAM robot_front_laser_max`).
-    pub declared_max_range: Option<f64>,
+    /// The range at and beyond which a reading without its own max range
+    /// means no return, when the format says: a CARMEN log's
+    /// `PARAM robot_front_laser_max`, else its saturation value — 99.9 % of
+    /// its largest finite reading, which old lasers report for "nothing in
+    /// reach" (81.83 m in the Intel log). JSON and CSV scans give theirs
+    /// per scan, or have none.
+    pub no_return: Option<f64>,
     /// A goal named by the file (a JSON `hello` line).
     pub goal: Option<Point>,
 }
 
 impl ScanLog {
-    /// The range at and beyond which a reading without its own max range
-    /// means no return: the log's declared max range, else its saturation
-    /// value — 99.9 % of the largest finite reading, which real lasers
-    /// report for "nothing within reach" (81.83 m in the Intel log).
-    pub fn no_return_range(&self) -> Option<f64> {
-        if let Some(m) = self.declared_max_range {
-            return Some(m);
-        }
+    /// 99.9 % of the largest finite reading: the saturation value of a
+    /// laser that reports "nothing in reach" as its maximum.
+    pub fn saturation_range(&self) -> Option<f64> {
         let largest = self
             .scans
             .iter()
@@ -135,12 +134,10 @@ impl ScanLog {
     }
 
     /// The max range to use for scan `s`: `forced` if given, else the scan's
-    /// own, else [`ScanLog::no_return_range`], else infinity.
+    /// own, else [`ScanLog::no_return`], else infinity (every finite
+    /// reading is a return).
     pub fn max_range_for(&self, s: &LoggedScan, forced: Option<f64>) -> f64 {
-        forced
-            .or(s.max_range)
-            .or_else(|| self.no_return_range())
-            .unwrap_or(f64::INFINITY)
+        forced.or(s.max_range).or(self.no_return).unwrap_or(f64::INFINITY)
     }
 }
 

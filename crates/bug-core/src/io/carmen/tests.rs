@@ -102,7 +102,7 @@ fn the_real_logs_load_completely() {
             "{name}"
         );
         assert!(log.scans.iter().all(|s| s.ranges.len() == beams), "{name}");
-        let max = log.no_return_range().expect("max range");
+        let max = log.no_return.expect("max range");
         std::eprintln!("{name}: no return at {max:.2} m and beyond");
         // Intel and CSAIL saturate at 81.83 m (CSAIL declares 50 m), ACES at 50 m.
         let want = match name {

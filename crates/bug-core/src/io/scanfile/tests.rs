@@ -87,7 +87,7 @@ fn format_is_sniffed_from_the_first_line() {
 }
 
 #[test]
-fn no_return_range_prefers_the_declared_value() {
+fn max_range_prefers_the_flag_then_the_scan_then_the_log() {
     let mk = |r: f64| LoggedScan {
         line: 1,
         pose: Pose::new(0.0, 0.0, 0.0),
@@ -101,10 +101,11 @@ fn no_return_range_prefers_the_declared_value() {
         scans: alloc::vec![mk(20.0), mk(81.83)],
         ..ScanLog::default()
     };
-    assert!((log.no_return_range().expect("inferred") - 81.83 * 0.999).abs() < 1e-12);
+    assert!((log.saturation_range().expect("saturation") - 81.83 * 0.999).abs() < 1e-12);
+    assert_eq!(log.max_range_for(&log.scans[0], None), f64::INFINITY);
     assert_eq!(log.max_range_for(&log.scans[0], Some(10.0)), 10.0);
-    log.declared_max_range = Some(50.0);
-    assert_eq!(log.no_return_range(), Some(50.0));
+    log.no_return = Some(50.0);
+    assert_eq!(log.max_range_for(&log.scans[0], None), 50.0);
     let mut own = mk(1.0);
     own.max_range = Some(4.0);
     assert_eq!(log.max_range_for(&own, None), 4.0);
