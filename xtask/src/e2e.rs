@@ -74,7 +74,7 @@ pub fn run(args: &[String]) -> Result<()> {
     let started = Instant::now();
     let e2e_dir = root.join("xtask/e2e");
     let out_dir = root.join("target/e2e");
-    fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
+    clear_artifacts(&out_dir)?;
 
     ensure_browser_and_node()?;
     ensure_npm_packages(&e2e_dir)?;
@@ -135,6 +135,18 @@ pub fn run(args: &[String]) -> Result<()> {
     Ok(())
 }
 
+/// Creates `dir`, removing the screenshots and JSON files an earlier run left there.
+fn clear_artifacts(dir: &Path) -> Result<()> {
+    fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    for entry in fs::read_dir(dir).with_context(|| format!("reading {}", dir.display()))? {
+        let path = entry?.path();
+        if path.extension().is_some_and(|e| e == "png" || e == "json") {
+            fs::remove_file(&path).with_context(|| format!("removing {}", path.display()))?;
+        }
+    }
+    Ok(())
+}
+
 /// Runs `bugsim run` on the default scenario of `algo`, writing its JSON report.
 fn reference_run(root: &Path, algo: &str, json: &Path) -> Result<()> {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
@@ -155,7 +167,7 @@ fn reference_run(root: &Path, algo: &str, json: &Path) -> Result<()> {
         ])
         .args(["--start", DEFAULT_START, "--goal", DEFAULT_GOAL, "--json"])
         .arg(json);
-    print!("e2e: reference: bugsim run --algo {algo}: ");
+    println!("e2e: reference numbers: bugsim run --algo {algo} on the default scenario");
     run_checked(&mut cmd).with_context(|| format!("the reference run of {algo}"))
 }
 
