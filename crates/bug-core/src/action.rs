@@ -217,6 +217,13 @@ pub trait Algorithm: AlgorithmClone + core::fmt::Debug + Send {
     fn tentacle_antenna(&self) -> Option<usize> {
         None
     }
+    /// Clearance the tentacle prediction keeps: the body is grown by this
+    /// much on every side before it is tested against sensed points, so a
+    /// tentacle predicted free passes every sensed point at least this far
+    /// from the real body. Non-positive or NaN means none.
+    fn tentacle_margin(&self) -> f64 {
+        0.0
+    }
     /// Which perception the next cycle needs.
     fn needs(&self) -> Needs;
     /// Decides this cycle's motion.

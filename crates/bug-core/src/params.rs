@@ -529,16 +529,26 @@ impl Params {
 pub enum AlgorithmKind {
     /// Rotate toward the goal and drive straight; no avoidance (exercises the loop).
     GoToGoal,
+    /// Polyline Bug (折线 BUG): straight lines and rotations on the spot.
+    PolylineBug,
+    /// Arc Bug (圆弧 BUG): car-like arcs chosen with tentacles; no turning on the spot.
+    ArcBug,
 }
 
 impl AlgorithmKind {
     /// Every algorithm, in menu order.
-    pub const ALL: &'static [AlgorithmKind] = &[AlgorithmKind::GoToGoal];
+    pub const ALL: &'static [AlgorithmKind] = &[
+        AlgorithmKind::GoToGoal,
+        AlgorithmKind::PolylineBug,
+        AlgorithmKind::ArcBug,
+    ];
 
     /// The CLI name (`go-to-goal`, ...).
     pub fn name(self) -> &'static str {
         match self {
             AlgorithmKind::GoToGoal => "go-to-goal",
+            AlgorithmKind::PolylineBug => "polyline-bug",
+            AlgorithmKind::ArcBug => "arc-bug",
         }
     }
 

@@ -75,7 +75,9 @@ impl Pilot {
             && let Some(i) = self.algorithm.tentacle_antenna()
             && let Some(a) = self.algorithm.antennae().get(i)
         {
-            self.predictions = predict(&pose, points, &self.tentacles, &a.shape, &self.body);
+            let m = self.algorithm.tentacle_margin().max(0.0);
+            let grown = Body::new(self.body.length + 2.0 * m, self.body.width + 2.0 * m);
+            self.predictions = predict(&pose, points, &self.tentacles, &a.shape, &grown);
         }
         let perception = Perception {
             pose,

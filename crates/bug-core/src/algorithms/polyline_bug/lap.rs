@@ -1,0 +1,102 @@
+//! Lap geometry for Polyline Bug's unreachable test: does the path the car
+//! followed from H back to H separate it from T?
+//!
+//! A lap keeps the obstacle on one side. Going round an obstacle, the loop
+//! has the obstacle inside and its orientation matches the obstacle side
+//! (obstacle on the left: counter-clockwise); T is then cut off when it lies
+//! inside the loop. Going round the inside of an enclosure (the map border
+//! and what touches it), the orientation is the opposite one and T is cut
+//! off when it lies outside. A loop that passes neither test came from a
+//! follower that slipped from one obstacle to a neighbour.
+
+use crate::geom::Point;
+
+/// Twice the signed area of the closed polygon (positive counter-clockwise).
+fn double_area(poly: &[Point]) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (poly[i], poly[(i + 1) % n]);
+            a.x * b.y - b.x * a.y
+        })
+        .sum()
+}
+
+/// Winding number of the closed polygon around `p` (crossings of the ray
+/// to +X, signed by direction).
+fn winding(poly: &[Point], p: Point) -> i32 {
+    let n = poly.len();
+    let mut w = 0;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let side = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+        if a.y <= p.y && b.y > p.y && side > 0.0 {
+            w += 1;
+        } else if a.y > p.y && b.y <= p.y && side < 0.0 {
+            w -= 1;
+        }
+    }
+    w
+}
+
+/// Whether the closed path `lap` (obstacle on its left when
+/// `obstacle_left`) separates the car from `goal`.
+pub fn separates(lap: &[Point], obstacle_left: bool, goal: Point) -> bool {
+    if lap.len() < 3 {
+        return false;
+    }
+    let area = double_area(lap);
+    if area == 0.0 {
+        return false;
+    }
+    let goal_inside = winding(lap, goal) != 0;
+    let around_obstacle = (area > 0.0) == obstacle_left;
+    goal_inside == around_obstacle
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square(ccw: bool) -> alloc::vec::Vec<Point> {
+        let mut v = alloc::vec![
+            Point::new(0.0, 0.0),
+            Point::new(10.0, 0.0),
+            Point::new(10.0, 10.0),
+            Point::new(0.0, 10.0),
+        ];
+        if !ccw {
+            v.reverse();
+        }
+        v
+    }
+
+    #[test]
+    fn winding_and_area_of_a_square() {
+        assert_eq!(double_area(&square(true)), 200.0);
+        assert_eq!(double_area(&square(false)), -200.0);
+        assert_eq!(winding(&square(true), Point::new(5.0, 5.0)), 1);
+        assert_eq!(winding(&square(false), Point::new(5.0, 5.0)), -1);
+        assert_eq!(winding(&square(true), Point::new(15.0, 5.0)), 0);
+    }
+
+    #[test]
+    fn a_lap_cuts_the_goal_off_only_on_the_obstacle_side() {
+        let inside = Point::new(5.0, 5.0);
+        let outside = Point::new(50.0, 5.0);
+        // Round an obstacle on the left (counter-clockwise): T inside is
+        // enclosed with it, T outside is not.
+        assert!(separates(&square(true), true, inside));
+        assert!(!separates(&square(true), true, outside));
+        // Inside an enclosure on the left (clockwise): the car is boxed in,
+        // T outside is cut off, T inside is with the car.
+        assert!(separates(&square(false), true, outside));
+        assert!(!separates(&square(false), true, inside));
+        // The same with the obstacle on the right.
+        assert!(separates(&square(false), false, inside));
+        assert!(separates(&square(true), false, outside));
+        // Out and back along a line encloses nothing.
+        let line = [Point::new(0.0, 0.0), Point::new(10.0, 0.0), Point::new(20.0, 0.0)];
+        assert!(!separates(&line, true, inside));
+    }
+}

@@ -1,0 +1,307 @@
+//! Polyline Bug (issue 3) on the shipped maps, with the patent's step 0.02
+//! and with step 1.0. Each run's outcome is checked against the map's
+//! geometry, every traced pose against the independent overlap checker,
+//! and the trace for being piecewise straight. Random rectangle maps come
+//! last.
+//!
+//! First hit points are computed by hand: the car starts on the obstacle's
+//! axis heading at it, so Dscs (radius 24) first touches the face at
+//! x_face − 24 (the car stops within a quarter step of the touch).
+
+extern crate alloc;
+
+use alloc::collections::BTreeMap;
+use core::cell::RefCell;
+
+use bug_core::prelude::*;
+use bug_tests::checker::assert_no_overlap;
+use bug_tests::{TEST_MAPS, standard_scenario, standard_start_goal};
+use proptest::prelude::*;
+use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+
+/// The patent's step (distance per sensor reading).
+const PATENT_STEP: f64 = 0.02;
+
+struct Run {
+    report: Report,
+    trace: Trace,
+    scenario: Scenario,
+}
+
+fn run(scenario: Scenario) -> Run {
+    let mut sim = Simulation::new(scenario.clone()).expect("valid scenario").with_trace();
+    let report = sim.run();
+    let trace = sim.trace().cloned().expect("traced");
+    Run {
+        report,
+        trace,
+        scenario,
+    }
+}
+
+fn run_map(name: &str, step: f64) -> Run {
+    run(standard_scenario(name, AlgorithmKind::PolylineBug, step))
+}
+
+/// No step both moves and turns, and the mode says which one it did.
+fn assert_piecewise_straight(trace: &Trace) {
+    for w in trace.rows.windows(2) {
+        let (a, b) = (w[0].pose, w[1].pose);
+        let moved = a.x != b.x || a.y != b.y;
+        let turned = a.theta != b.theta;
+        assert!(!(moved && turned), "step {} both moves and turns", w[1].step);
+        match w[1].mode {
+            Mode::Align | Mode::AvoidTurn | Mode::ApproachTurn => {
+                assert!(!moved, "step {}: {} moved", w[1].step, w[1].mode.name())
+            }
+            Mode::GoToGoal | Mode::Straight => assert!(!turned, "step {}: {} turned", w[1].step, w[1].mode.name()),
+            Mode::Stopped => assert!(!moved && !turned, "step {}: stopped but changed", w[1].step),
+        }
+    }
+}
+
+/// Checks every run must pass, whatever the map: no overlap, a piecewise
+/// straight trace, every leave a margin closer to T than the one before.
+fn assert_sound(name: &str, r: &Run) {
+    assert_no_overlap(&r.scenario.map, &r.trace, &r.scenario.params);
+    assert_piecewise_straight(&r.trace);
+    let o = r.report.outcome;
+    assert!(
+        !matches!(o, Outcome::Collision | Outcome::StepLimit),
+        "{name}: ended {}",
+        o.name()
+    );
+    let goal = r.scenario.goal;
+    let d = |p: &[f64; 2]| ((p[0] - goal.x).powi(2) + (p[1] - goal.y).powi(2)).sqrt();
+    for w in r.report.leaves.windows(2) {
+        assert!(
+            d(&w[1]) <= d(&w[0]) - r.scenario.params.leave_margin + 1e-9,
+            "{name}: leave {:?} not closer than {:?}",
+            w[1],
+            w[0]
+        );
+    }
+    // A leave always ends a following that a hit started.
+    assert!(
+        r.report.leaves.len() <= r.report.hits.len(),
+        "{name}: more leaves than hits"
+    );
+}
+
+/// The first hit lies where Dscs meets the face at `face_x`, on the start's axis.
+fn assert_first_hit(name: &str, r: &Run, face_x: f64) {
+    let (start, _) = standard_start_goal(name);
+    let h = r.report.hits.first().unwrap_or_else(|| panic!("{name}: no hit"));
+    let step = r.scenario.params.step;
+    let expect = face_x - r.scenario.params.small_arc_radius;
+    assert!(
+        (h[0] - expect).abs() <= 0.25 * step + 1e-6 && (h[1] - start.y).abs() < 1e-6,
+        "{name}: first hit {h:?}, expected ({expect}, {})",
+        start.y
+    );
+}
+
+/// The maps where the car must arrive after going round something, with
+/// the x of the face it meets first.
+const DETOURS: &[(&str, f64)] = &[
+    ("single_box", 170.0),
+    ("wall_gap", 190.0),
+    ("pocket", 223.0),
+    ("default", 190.0),
+];
+
+fn check_map(name: &str, step: f64) -> Report {
+    let r = run_map(name, step);
+    assert_sound(name, &r);
+    let rep = &r.report;
+    let o = rep.outcome;
+    match name {
+        "empty" => {
+            assert_eq!(o, Outcome::Goal);
+            assert!((rep.path_length - 280.0).abs() < 1.0, "{}", rep.path_length);
+            assert!(rep.hits.is_empty() && rep.leaves.is_empty());
+        }
+        // The slit (34 wide at y 103..137) holds the body's corridor
+        // (24 + 2·2 wide at y 106..134): the way to T is free from S.
+        "narrow_slit" => {
+            assert_eq!(o, Outcome::Goal);
+            assert!((rep.path_length - 280.0).abs() < 1.0, "{}", rep.path_length);
+            assert!(rep.hits.is_empty());
+        }
+        "u_trap" => {
+            assert!(matches!(o, Outcome::Goal | Outcome::Unreachable), "{}", o.name());
+            assert_first_hit(name, &r, 245.0);
+        }
+        "enclosed_goal" => {
+            assert_eq!(o, Outcome::Unreachable);
+            assert_first_hit(name, &r, 290.0);
+            assert!(rep.leaves.is_empty());
+        }
+        // Every way out of the start's side runs through a gap 36–38
+        // wide: the car (half-diagonal 19.2) cannot turn in one and the
+        // boundary following (Dscs 24) keeps 48 clear. Only a straight
+        // run toward T could take one, and from beyond the gaps box D
+        // (215..245 × 105..135) blocks every such run. So the lap round
+        // the start's side closes with T outside: `unreachable`. The
+        // issue asked for `goal` here; see the report.
+        "cluttered" => {
+            assert_eq!(o, Outcome::Unreachable);
+            assert_first_hit(name, &r, 120.0);
+            assert!(!rep.leaves.is_empty());
+        }
+        _ => {
+            let &(_, face) = DETOURS.iter().find(|(n, _)| *n == name).expect("known map");
+            assert_eq!(o, Outcome::Goal, "{name}");
+            assert!(!rep.hits.is_empty() && !rep.leaves.is_empty(), "{name}: {rep:?}");
+            assert_first_hit(name, &r, face);
+        }
+    }
+    rep.clone()
+}
+
+macro_rules! map_tests {
+    ($($fast:ident, $patent:ident: $name:expr;)*) => {
+        $(
+            #[test]
+            fn $fast() {
+                check_map($name, 1.0);
+            }
+
+            /// With the patent's defaults (step 0.02): 50 times the cycles.
+            #[test]
+            fn $patent() {
+                check_map($name, PATENT_STEP);
+            }
+        )*
+    };
+}
+
+map_tests! {
+    empty_step_1, empty_patent_step: "empty";
+    single_box_step_1, single_box_patent_step: "single_box";
+    wall_gap_step_1, wall_gap_patent_step: "wall_gap";
+    pocket_step_1, pocket_patent_step: "pocket";
+    u_trap_step_1, u_trap_patent_step: "u_trap";
+    enclosed_goal_step_1, enclosed_goal_patent_step: "enclosed_goal";
+    narrow_slit_step_1, narrow_slit_patent_step: "narrow_slit";
+    cluttered_step_1, cluttered_patent_step: "cluttered";
+    default_step_1, default_patent_step: "default";
+}
+
+#[test]
+fn every_test_map_is_covered() {
+    for name in TEST_MAPS {
+        assert!(
+            ["empty", "u_trap", "enclosed_goal", "narrow_slit", "cluttered"].contains(name)
+                || DETOURS.iter().any(|(n, _)| n == name),
+            "{name} has no expectation"
+        );
+    }
+}
+
+#[test]
+fn same_scenario_gives_the_same_run() {
+    let a = run_map("single_box", 1.0);
+    let b = run_map("single_box", 1.0);
+    assert_eq!(a.report, b.report);
+    assert_eq!(a.trace, b.trace);
+}
+
+/// A rectangle [x0, x1) × [y0, y1) in world units.
+type Rect = (f64, f64, f64, f64);
+
+fn rect_distance(p: Point, r: &Rect) -> f64 {
+    let dx = (r.0 - p.x).max(0.0).max(p.x - r.1);
+    let dy = (r.2 - p.y).max(0.0).max(p.y - r.3);
+    (dx * dx + dy * dy).sqrt()
+}
+
+const RANDOM_W: u32 = 320;
+const RANDOM_H: u32 = 240;
+/// Start and goal keep this clear of every rectangle and the border, so
+/// the car can turn at the start and stop at the goal.
+const RANDOM_CLEAR: f64 = 30.0;
+
+/// A random map of up to eight rectangles, with a free start (any heading)
+/// and a free goal; rectangles too near either are dropped.
+fn random_scenario() -> impl Strategy<Value = Scenario> {
+    let (w, h, c) = (f64::from(RANDOM_W), f64::from(RANDOM_H), RANDOM_CLEAR);
+    let rect = (0.0..w, 0.0..h, 6.0..76.0f64, 6.0..76.0f64).prop_map(|(x, y, rw, rh)| {
+        let (x, y) = (x.floor(), y.floor());
+        (x, x + rw.floor(), y, y + rh.floor())
+    });
+    (
+        prop::collection::vec(rect, 3..=8),
+        (c..w - c, c..h - c, -180.0..180.0f64),
+        (80.0..250.0f64, -180.0..180.0f64),
+    )
+        .prop_map(move |(mut rects, (sx, sy, deg), (dist, bearing))| {
+            let start = Pose::new(sx, sy, deg.to_radians());
+            let goal = Point::new(
+                (sx + dist * bearing.to_radians().cos()).clamp(c, w - c),
+                (sy + dist * bearing.to_radians().sin()).clamp(c, h - c),
+            );
+            rects.retain(|r| rect_distance(start.position(), r) >= c && rect_distance(goal, r) >= c);
+            let mut map = OccupancyGrid::new(RANDOM_W, RANDOM_H, 1.0, Vector::zeros()).expect("map");
+            let rows = i64::from(RANDOM_H);
+            map.edit(|e| {
+                for r in &rects {
+                    // World y up, image rows down.
+                    e.fill_rect(
+                        r.0 as i64,
+                        rows - r.3 as i64,
+                        r.1 as i64 - 1,
+                        rows - 1 - r.2 as i64,
+                        true,
+                    );
+                }
+            });
+            let params = Params {
+                step: 1.0,
+                max_steps: 200_000,
+                ..Params::default()
+            };
+            Scenario::new(map, start, goal, params, AlgorithmKind::PolylineBug)
+        })
+}
+
+/// 500 random maps: every run ends in `goal`, `unreachable` or `stuck`
+/// within the step limit, never in a collision, and no traced pose
+/// overlaps an obstacle. The share reaching the goal is printed (run with
+/// `--nocapture`) and must stay above 85%, a guard against regressions.
+#[test]
+fn random_rectangle_maps_end_well_and_never_collide() {
+    let config = Config {
+        cases: 500,
+        failure_persistence: None,
+        ..Config::default()
+    };
+    let mut runner = TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha));
+    let outcomes = RefCell::new(BTreeMap::<&'static str, u32>::new());
+    let result = runner.run(&random_scenario(), |scenario| {
+        let r = run(scenario);
+        let o = r.report.outcome;
+        *outcomes.borrow_mut().entry(o.name()).or_default() += 1;
+        prop_assert!(
+            matches!(o, Outcome::Goal | Outcome::Unreachable | Outcome::Stuck),
+            "ended {} after {} steps",
+            o.name(),
+            r.report.steps
+        );
+        prop_assert!(r.report.steps < r.scenario.params.max_steps);
+        assert_no_overlap(&r.scenario.map, &r.trace, &r.scenario.params);
+        assert_piecewise_straight(&r.trace);
+        Ok(())
+    });
+    result.expect("every random map ends well");
+    let outcomes = outcomes.into_inner();
+    let total: u32 = outcomes.values().sum();
+    let goal = outcomes.get("goal").copied().unwrap_or(0);
+    let share = f64::from(goal) / f64::from(total);
+    println!(
+        "polyline-bug on {total} random maps: {outcomes:?}, goal share {:.1}%",
+        100.0 * share
+    );
+    assert_eq!(total, 500);
+    assert!(share > 0.85, "goal share {share:.3} ({outcomes:?})");
+}
