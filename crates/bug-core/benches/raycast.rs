@@ -1,7 +1,7 @@
 //! Ray casting throughput on maps/default.png: 180-ray scans of range 150
 //! from random free poses, with the distance-field path and the exact DDA.
 
-use std::hint::black_box;
+use core::hint::black_box;
 use std::path::Path;
 
 use bug_core::geom::{Point, Pose, heading_vector};
@@ -22,7 +22,7 @@ fn free_poses(map: &bug_core::map::OccupancyGrid, n: usize) -> Vec<Pose> {
     while poses.len() < n {
         let p = Point::new(next() * map.world_width(), next() * map.world_height());
         if !map.is_occupied_at(p) {
-            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * 6.283));
+            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * core::f64::consts::TAU));
         }
     }
     poses

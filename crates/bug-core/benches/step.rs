@@ -2,7 +2,7 @@
 //! defaults, for every algorithm, measured once the run is boundary
 //! following (or at its start for algorithms that never follow a boundary).
 
-use std::hint::black_box;
+use core::hint::black_box;
 use std::path::Path;
 
 use bug_core::io::load_image_map;
