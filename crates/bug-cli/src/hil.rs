@@ -1,4 +1,4 @@
-//! `bugsim hil`: hardware in the loop ([0041], [0116]). A robot (or a
+//! `bugsim hil`: hardware in the loop (\[0041\], \[0116\]). A robot (or a
 //! replayed log) sends scans and poses; bugsim answers each scan with the
 //! command its algorithm decides — the same bug-core code as in simulation.
 //! The line protocol is in docs/hil.md and [`protocol`]; `bugsim hil-replay`

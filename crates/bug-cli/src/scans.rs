@@ -1,5 +1,5 @@
 //! `bugsim map from-scans LOG`: the patent's third way to make a map
-//! (claims 2–3, [0066]–[0071]) — laser scans taken at known poses, placed in
+//! (claims 2–3, \[0066\]–\[0071\]) — laser scans taken at known poses, placed in
 //! the world by p_W = k·R(θ)·p_A + t_A and fused into an occupancy grid
 //! (bug_core::mapping), written as an image or a ROS map pair.
 

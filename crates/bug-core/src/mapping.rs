@@ -1,4 +1,4 @@
-//! Maps from laser scans (claims 2–3, [0066]–[0071]): scans taken at known
+//! Maps from laser scans (claims 2–3, \[0066\]–\[0071\]): scans taken at known
 //! poses are fused into an occupancy grid.
 //!
 //! Entry points: [`LogOddsGrid`] (the fusion), [`LogOddsParams`] (its

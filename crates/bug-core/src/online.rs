@@ -1,6 +1,6 @@
 //! Online sensing: the car starts knowing nothing and plans on the map it
 //! builds from its own scans (the patent's map "built in real time from a
-//! sensor", claim 1 and [0041]).
+//! sensor", claim 1 and \[0041\]).
 //!
 //! Entry point: [`OnlineMap`], switched on with
 //! [`Simulation::with_online`](crate::sim::Simulation::with_online). The true
