@@ -222,6 +222,8 @@ fn three_positions_rebuild_the_room_within_one_cell() {
         }
     }
     let share = matched as f64 / walls as f64;
+    #[cfg(feature = "std")]
+    std::eprintln!("room from three positions: {matched} of {walls} wall cells within one cell ({share:.3})");
     assert!(share >= 0.95, "{matched} of {walls} wall cells matched ({share:.3})");
 }
 
