@@ -75,9 +75,13 @@ function obstacleCount(img) {
 const full = config.suite === 'full';
 
 async function runAndWatch(page, shot) {
-  const run = await observeRun(page, full ? 600_000 : 15_000);
+  const run = await observeRun(page, full ? config.runTimeoutMs : 15_000);
   if (!full) await page.evaluate(() => window.bugsim.stop());
   await screenshot(page, shot);
+  if (full && run.timedOut) {
+    const { steps, steps_per_second: rate } = summarise(run);
+    assert.fail(`the run did not end within ${config.runTimeoutMs / 1000} s (step ${steps}, ${rate} steps/s)`);
+  }
   if (!full) {
     const s = await state(page);
     assert.ok(s.steps > 0, `the run advanced: ${JSON.stringify(s)}`);

@@ -20,6 +20,7 @@ export const config = {
   url: required('BUGSIM_URL'),
   backend: process.env.BUGSIM_BACKEND ?? 'webgl2',
   suite: process.env.BUGSIM_SUITE ?? 'full',
+  runTimeoutMs: 1000 * Number(process.env.BUGSIM_RUN_TIMEOUT_S ?? 900),
   chromium: process.env.BUGSIM_CHROMIUM ?? '/usr/bin/chromium',
   out: required('BUGSIM_OUT'),
   algos: (process.env.BUGSIM_ALGOS ?? 'polyline-bug,arc-bug').split(',').filter(Boolean),

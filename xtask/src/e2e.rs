@@ -62,6 +62,9 @@ pub struct E2eArgs {
     /// suite: its SwiftShader frames are too slow to wait for whole runs).
     #[arg(long)]
     pub webgpu_full: bool,
+    /// Longest wait, in seconds, for one run to reach its end on the full suite.
+    #[arg(long, value_name = "SECS", default_value_t = 900)]
+    pub run_timeout: u64,
     /// Test the site already in target/site instead of building it.
     #[arg(long)]
     pub no_build: bool,
@@ -113,6 +116,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .env("BUGSIM_URL", &url)
             .env("BUGSIM_BACKEND", backend.name())
             .env("BUGSIM_SUITE", suite)
+            .env("BUGSIM_RUN_TIMEOUT_S", opts.run_timeout.to_string())
             .env("BUGSIM_CHROMIUM", CHROMIUM)
             .env("BUGSIM_OUT", &out_dir)
             .env("BUGSIM_ALGOS", opts.algos.join(","))
