@@ -71,7 +71,7 @@ fn steps() -> Vec<Step> {
             args: &["doc", "--no-deps", "-p", "bug-core"],
             env: &[("RUSTDOCFLAGS", "-D warnings")],
         },
-        step("wasm32 site build", "cargo", &["xtask", "web"]),
+        step("wasm32 site build (release)", "cargo", &["xtask", "web", "--release"]),
     ]
 }
 

@@ -1,4 +1,4 @@
-//! Arc Bug (圆弧 BUG), patent CN 104020674 A, paragraphs [0123]–[0129]:
+//! Arc Bug (圆弧 BUG), patent CN 104020674 A, paragraphs \[0123\]–\[0129\]:
 //! the polyline Bug's two modes for a four-wheeled car that cannot turn on
 //! the spot. Every step is a straight step or an arc of radius at least
 //! `min_turn_radius`; boundary following picks its arcs from the tentacles.
@@ -22,7 +22,7 @@
 //! length until Drecb clears, with the body grown by [`PLAN_MARGIN`]. As
 //! in that paper, a tentacle is judged by the body's path, not by the
 //! antenna: the antenna flags an obstacle, the prediction decides whether
-//! it blocks. The rule ([`ArcBug::passable`]):
+//! it blocks. The rule (`ArcBug::passable`):
 //! - an avoid-turn tentacle is *passable* when the body can drive it until
 //!   Drecb clears plus a reserve of two steps and one sample (or its whole
 //!   length if Drecb never clears);
@@ -33,7 +33,7 @@
 //!   the obstacle most closely;
 //! - a Drecs contact with sensed points on *both* sides of the heading is
 //!   a gap, not a wall: it starts no avoid-turn while the body's own path
-//!   is free ([`ArcBug::contact`]). So the car threads a gap narrower than
+//!   is free (`ArcBug::contact`). So the car threads a gap narrower than
 //!   the antenna (a 34-wide slit: Drecb 38 touches both edges) but wider
 //!   than the body plus twice [`PLAN_MARGIN`] (25), instead of detouring.
 //!
@@ -88,7 +88,7 @@
 //! that fails is replaced by the freest one that passes, or the run ends
 //! `stuck`.
 //!
-//! # The patent's loop ([0127]–[0129]) and the code
+//! # The patent's loop (\[0127\]–\[0129\]) and the code
 //! | patent | code |
 //! |---|---|
 //! | from S, align with T, then go straight to it | [`State::GoToGoal`]: pursuit arc, then straight |
