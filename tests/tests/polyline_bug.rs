@@ -143,7 +143,8 @@ fn check_map(name: &str, step: f64) -> Report {
         // run toward T could take one, and from beyond the gaps box D
         // (215..245 × 105..135) blocks every such run. So the lap round
         // the start's side closes with T outside: `unreachable`. The
-        // issue asked for `goal` here; see the report.
+        // issue asks for `goal` here, which this car cannot reach with the
+        // patent's sizes (BENCHMARKS.md, Polyline Bug).
         "cluttered" => {
             assert_eq!(o, Outcome::Unreachable);
             assert_first_hit(name, &r, 120.0);
