@@ -107,6 +107,7 @@ const DETOURS: &[(&str, f64)] = &[
     ("single_box", 170.0),
     ("wall_gap", 190.0),
     ("pocket", 223.0),
+    ("cluttered", 110.0),
     ("default", 190.0),
 ];
 
@@ -121,12 +122,13 @@ fn check_map(name: &str, step: f64) -> Report {
             assert!((rep.path_length - 280.0).abs() < 1.0, "{}", rep.path_length);
             assert!(rep.hits.is_empty() && rep.leaves.is_empty());
         }
-        // The slit (34 wide at y 103..137) holds the body's corridor
-        // (24 + 2·2 wide at y 106..134): the way to T is free from S.
+        // The slit (34 wide at y 128..162) is narrower than the 48 the
+        // boundary following keeps clear (Dscs radius 24 both sides), and
+        // the wall spans the whole height: the lap round the start's side
+        // closes with T outside. Arc Bug threads it (tests/arc_bug.rs).
         "narrow_slit" => {
-            assert_eq!(o, Outcome::Goal);
-            assert!((rep.path_length - 280.0).abs() < 1.0, "{}", rep.path_length);
-            assert!(rep.hits.is_empty());
+            assert_eq!(o, Outcome::Unreachable);
+            assert_first_hit(name, &r, 190.0);
         }
         "u_trap" => {
             assert!(matches!(o, Outcome::Goal | Outcome::Unreachable), "{}", o.name());
@@ -136,19 +138,6 @@ fn check_map(name: &str, step: f64) -> Report {
             assert_eq!(o, Outcome::Unreachable);
             assert_first_hit(name, &r, 290.0);
             assert!(rep.leaves.is_empty());
-        }
-        // Every way out of the start's side runs through a gap 36–38
-        // wide: the car (half-diagonal 19.2) cannot turn in one and the
-        // boundary following (Dscs 24) keeps 48 clear. Only a straight
-        // run toward T could take one, and from beyond the gaps box D
-        // (215..245 × 105..135) blocks every such run. So the lap round
-        // the start's side closes with T outside: `unreachable`. The
-        // issue asks for `goal` here, which this car cannot reach with the
-        // patent's sizes (BENCHMARKS.md, Polyline Bug).
-        "cluttered" => {
-            assert_eq!(o, Outcome::Unreachable);
-            assert_first_hit(name, &r, 120.0);
-            assert!(!rep.leaves.is_empty());
         }
         _ => {
             let &(_, face) = DETOURS.iter().find(|(n, _)| *n == name).expect("known map");
@@ -193,7 +182,7 @@ map_tests! {
 fn every_test_map_is_covered() {
     for name in TEST_MAPS {
         assert!(
-            ["empty", "u_trap", "enclosed_goal", "narrow_slit", "cluttered"].contains(name)
+            ["empty", "u_trap", "enclosed_goal", "narrow_slit"].contains(name)
                 || DETOURS.iter().any(|(n, _)| n == name),
             "{name} has no expectation"
         );

@@ -71,19 +71,24 @@ fn specs() -> Vec<MapSpec> {
                 (380, 390, 70, 170),
             ],
         ),
-        // A slit 34 wide (1.4 × the car width 24 ≈ 33.6) in a full-height wall.
-        small("narrow_slit", vec![(190, 206, 0, 103), (190, 206, 137, 240)]),
+        // A slit 34 wide (1.4 × the car width 24 ≈ 33.6) in a full-height
+        // wall, 25 above the straight line S–T so that reaching it needs a
+        // real avoidance manoeuvre, not a straight walk.
+        small("narrow_slit", vec![(190, 206, 0, 128), (190, 206, 162, 240)]),
+        // Eight blocks whose passages are 50–64 wide: wider than the 48 the
+        // polyline Bug's small arcs keep clear and the 38.4 a 30 × 24 body
+        // needs to turn on the spot, so a careful car can thread them.
         small(
             "cluttered",
             vec![
-                (120, 150, 100, 140),
-                (170, 200, 20, 70),
-                (170, 200, 170, 215),
-                (215, 245, 105, 135),
-                (265, 290, 40, 85),
-                (265, 290, 150, 200),
-                (100, 130, 190, 220),
-                (300, 320, 110, 130),
+                (110, 135, 100, 140),
+                (180, 205, 20, 55),
+                (180, 205, 185, 220),
+                (250, 275, 100, 140),
+                (310, 335, 25, 55),
+                (310, 335, 185, 215),
+                (55, 80, 180, 210),
+                (40, 70, 30, 55),
             ],
         ),
     ]
