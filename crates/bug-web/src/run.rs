@@ -1,10 +1,19 @@
 //! Driving a `bug_core::sim::Simulation` from the window: Start, Stop
 //! (pause), Step, Reset, and the speed control.
 //!
-//! Entry points: [`Runner`], [`Speed`]. A run is built from the document
-//! when it starts (validated by the core, whose message is returned on
-//! failure) and advanced a number of steps per frame within a time budget,
-//! so the window stays responsive at any speed.
+//! Entry points: [`Runner`], [`Speed`], [`step_budget`]. A run is built
+//! from the document when it starts (validated by the core, whose message
+//! is returned on failure) and advanced a number of steps per frame within a
+//! time budget, so the window stays responsive at any speed.
+//!
+//! At maximum speed the budget adapts to what a frame costs besides
+//! stepping (building, painting and presenting the window): it fills a
+//! frame period of [`TARGET_FRAME`] when painting is cheap (a GPU), and is
+//! [`STEP_SHARE`] times the painting cost when painting is dear (a software
+//! renderer such as headless Chromium's SwiftShader, where one frame takes
+//! hundreds of milliseconds), so the simulation gets most of the wall time
+//! either way while the window keeps repainting — never less often than
+//! every [`MAX_BUDGET`] plus one painting.
 
 use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -12,15 +21,45 @@ use web_time::{Duration, Instant};
 
 use crate::document::Document;
 
-/// The longest a frame spends stepping the simulation at full speed.
-pub const FRAME_BUDGET: Duration = Duration::from_millis(10);
+/// The frame period aimed at when stepping at maximum speed.
+pub const TARGET_FRAME: Duration = Duration::from_millis(66);
+
+/// At maximum speed, stepping gets at least this many times the time the
+/// rest of a frame takes (3: three quarters of the wall time).
+pub const STEP_SHARE: u32 = 3;
+
+/// The least time a frame steps for at maximum speed.
+pub const MIN_BUDGET: Duration = Duration::from_millis(4);
+
+/// The most time one frame steps for, however dear painting is: the window
+/// answers the mouse at least this often (plus one painting).
+pub const MAX_BUDGET: Duration = Duration::from_millis(1000);
+
+/// The stepping budget of a first frame, before any painting was timed.
+const FIRST_BUDGET: Duration = Duration::from_millis(10);
+
+/// Longer gaps between frames are not painting (a hidden tab, a debugger)
+/// and are left out of the painting estimate.
+const MAX_OVERHEAD_SAMPLE: Duration = Duration::from_millis(3000);
+
+/// How long a frame steps for at maximum speed when the rest of the frame
+/// (everything but stepping) takes `overhead`: the rest of a
+/// [`TARGET_FRAME`] period, or [`STEP_SHARE`] × `overhead` if that is more,
+/// within [`MIN_BUDGET`]..=[`MAX_BUDGET`].
+pub fn step_budget(overhead: Duration) -> Duration {
+    TARGET_FRAME
+        .saturating_sub(overhead)
+        .max(overhead * STEP_SHARE)
+        .clamp(MIN_BUDGET, MAX_BUDGET)
+}
 
 /// How many steps each frame runs.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Speed {
     /// Steps per frame (1 = real time, one step per frame).
     pub steps_per_frame: u32,
-    /// Ignore `steps_per_frame` and step for the whole frame budget.
+    /// Ignore `steps_per_frame` and step for the whole frame budget
+    /// ([`step_budget`]).
     pub max: bool,
 }
 
@@ -51,6 +90,10 @@ pub enum RunState {
 pub struct Runner {
     sim: Option<Simulation>,
     running: bool,
+    /// When the last frame's stepping ended, while running.
+    stepped_until: Option<Instant>,
+    /// Smoothed time of a frame without its stepping (painting and the rest).
+    overhead: Option<Duration>,
 }
 
 impl Runner {
@@ -96,6 +139,7 @@ impl Runner {
     /// Advances a running simulation for one frame; returns the steps run.
     pub fn advance(&mut self, speed: Speed) -> u64 {
         if !self.running {
+            self.stepped_until = None;
             return 0;
         }
         let Some(sim) = self.sim.as_mut() else {
@@ -103,6 +147,17 @@ impl Runner {
             return 0;
         };
         let started = Instant::now();
+        if let Some(last) = self.stepped_until {
+            let sample = started.duration_since(last);
+            if sample <= MAX_OVERHEAD_SAMPLE {
+                self.overhead = Some(match self.overhead {
+                    // Smoothed over a few frames: one slow frame does not swing the budget.
+                    Some(old) => (old * 3 + sample) / 4,
+                    None => sample,
+                });
+            }
+        }
+        let budget = self.overhead.map_or(FIRST_BUDGET, step_budget);
         let limit = if speed.max {
             u64::MAX
         } else {
@@ -115,12 +170,18 @@ impl Runner {
                 self.running = false;
                 break;
             }
-            // Check the clock every 32 steps: cheap, and fine-grained enough.
-            if done.is_multiple_of(32) && started.elapsed() >= FRAME_BUDGET {
+            // Check the clock every 16 steps: cheap, and fine-grained enough.
+            if done.is_multiple_of(16) && started.elapsed() >= budget {
                 break;
             }
         }
+        self.stepped_until = self.running.then(Instant::now);
         done
+    }
+
+    /// The stepping budget the next frame at maximum speed would use.
+    pub fn budget(&self) -> Duration {
+        self.overhead.map_or(FIRST_BUDGET, step_budget)
     }
 
     /// Runs to the end without a time budget (tests and automation).
@@ -183,6 +244,19 @@ mod tests {
         assert_eq!(r.advance(Speed::default()), 0);
         r.reset();
         assert_eq!(r.state(), RunState::Idle);
+    }
+
+    #[test]
+    fn the_budget_fills_the_frame_when_painting_is_cheap_and_scales_with_it_when_dear() {
+        let ms = Duration::from_millis;
+        // A GPU: 6 ms of painting leaves 60 ms of a 66 ms period for stepping.
+        assert_eq!(step_budget(ms(6)), ms(60));
+        // Break-even at a quarter of the period.
+        assert_eq!(step_budget(ms(20)), ms(60));
+        // Software rendering: three times the painting, at most a second.
+        assert_eq!(step_budget(ms(200)), ms(600));
+        assert_eq!(step_budget(ms(500)), MAX_BUDGET);
+        assert_eq!(step_budget(Duration::ZERO), TARGET_FRAME);
     }
 
     #[test]
