@@ -297,11 +297,16 @@ impl BugApp {
         }
     }
 
-    /// Replaces the map (new or imported; undoable). Start and goal stay;
-    /// a run on them reports if they no longer fit.
+    /// Replaces the map (new or imported; undoable). Start and goal stay
+    /// where they still fit; one that does not is moved to the nearest free
+    /// place and a message says so, so a new map never leaves a scenario
+    /// that cannot run.
     pub fn replace_map(&mut self, map: OccupancyGrid) {
         self.begin_edit();
         self.doc.map = map;
+        for moved in self.doc.fit_to_map() {
+            self.notices.info(moved);
+        }
         self.settings.view.fit();
         self.touch();
     }
