@@ -41,9 +41,6 @@ import {
 import { decodePng, distinctColours } from './png.mjs';
 import { observeRun, summarise } from './measure.mjs';
 
-/** Chromium asks for /favicon.ico by itself; the page does not, and the site has none. */
-const isFaviconMiss = (text) => text.endsWith('/favicon.ico]');
-
 /** The map of a scenario file as a picture (a base64 PNG, or text rows with `#` = obstacle). */
 function mapPicture(sc) {
   const { width, height, png_base64: png, rows } = sc.map;
@@ -121,8 +118,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     assert.equal(s.error, null);
     const shown = await page.evaluate(() => getComputedStyle(document.getElementById('bugsim-error')).display);
     assert.equal(shown, 'none', 'no start-up error is shown');
-    const errors = session.errors.filter((e) => !isFaviconMiss(e));
-    assert.deepEqual(errors, [], 'console errors');
+    assert.deepEqual(session.errors, [], 'console errors');
   });
 
   for (const algo of config.algos) {
