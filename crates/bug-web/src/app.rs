@@ -324,8 +324,8 @@ impl BugApp {
     /// shown and the map is left as it was.
     pub fn open_map_bytes(&mut self, name: &str, bytes: &[u8]) -> Result<(), String> {
         let map = crate::files::decode_map(name, bytes).map_err(|e| self.fail(e))?;
-        self.replace_map(map);
         self.notices.info(format!("Opened map {name}"));
+        self.replace_map(map);
         Ok(())
     }
 

@@ -18,7 +18,9 @@ fn tool_button(app: &mut BugApp, ui: &mut egui::Ui, tool: Tool) {
     }
 }
 
-/// Shows the tool bar.
+/// Shows the tool bar: one row of view and drawing tools, one row of run
+/// controls with the speed and the active tool's size (two fixed rows, so
+/// no button moves when a slider comes and goes).
 pub fn tool_bar(app: &mut BugApp, ui: &mut egui::Ui) {
     ui.horizontal_wrapped(|ui| {
         if ui
@@ -62,23 +64,7 @@ pub fn tool_bar(app: &mut BugApp, ui: &mut egui::Ui) {
         ] {
             tool_button(app, ui, tool);
         }
-        match app.settings.tool {
-            Tool::Brush | Tool::Eraser => {
-                ui.add(
-                    egui::Slider::new(&mut app.settings.brush_radius, 1.0..=40.0)
-                        .text("size")
-                        .integer(),
-                );
-            }
-            Tool::Polyline => {
-                ui.add(
-                    egui::Slider::new(&mut app.settings.wall_width, 1.0..=20.0)
-                        .text("width")
-                        .integer(),
-                );
-            }
-            _ => {}
-        }
+        ui.separator();
         if ui
             .add_enabled(app.history.can_undo(), egui::Button::new("Undo"))
             .on_hover_text("Undo map edit (Ctrl+Z)")
@@ -93,8 +79,28 @@ pub fn tool_bar(app: &mut BugApp, ui: &mut egui::Ui) {
         {
             app.redo();
         }
-        ui.separator();
+    });
+    ui.horizontal_wrapped(|ui| {
         run_controls(app, ui);
+        match app.settings.tool {
+            Tool::Brush | Tool::Eraser => {
+                ui.separator();
+                ui.add(
+                    egui::Slider::new(&mut app.settings.brush_radius, 1.0..=40.0)
+                        .text(format!("{} size", app.settings.tool.label()))
+                        .integer(),
+                );
+            }
+            Tool::Polyline => {
+                ui.separator();
+                ui.add(
+                    egui::Slider::new(&mut app.settings.wall_width, 1.0..=20.0)
+                        .text("wall width")
+                        .integer(),
+                );
+            }
+            _ => {}
+        }
     });
 }
 
