@@ -52,22 +52,25 @@ export async function key(page, k) {
 }
 
 /**
- * Chooses `name` in Run → Algorithm with the mouse. The entries' order is
- * the app's, so each is tried top to bottom until the app reports `name`.
+ * Chooses `name` in Run → Algorithm with the mouse, at the row where
+ * `state().algorithms` (the menu's order) puts it; the choice is checked
+ * through `state()` and retried, since a slow frame can swallow a click.
  */
 export async function chooseAlgorithm(page, name) {
-  for (let i = 0; i < 8; i++) {
+  const row = (await state(page)).algorithms.indexOf(name);
+  if (row < 0) throw new Error(`Run → Algorithm has no entry ${name}`);
+  for (let attempt = 0; attempt < 3; attempt++) {
     await neutral(page);
     await click(page, MENU.run);
     await hover(page, RUN.algorithm);
     await hover(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY]);
-    await click(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY + i * ROW]);
+    await click(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY + row * ROW]);
     if ((await state(page)).algorithm === name) {
       await neutral(page);
       return;
     }
   }
-  throw new Error(`Run → Algorithm has no entry that selects ${name}`);
+  throw new Error(`Run → Algorithm → ${name} (row ${row}) did not select it`);
 }
 
 /** Run → Map drawing → Clear map. */

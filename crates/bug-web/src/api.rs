@@ -27,6 +27,8 @@ pub struct MapSize {
 pub struct ApiState {
     /// The selected algorithm's CLI name.
     pub algorithm: String,
+    /// Every algorithm's CLI name, in the order of Run → Algorithm.
+    pub algorithms: Vec<String>,
     /// Whether the simulation is stepping.
     pub running: bool,
     /// Cycles run (0 before Start).
@@ -80,6 +82,10 @@ impl BugApp {
         let here = bug_core::geom::Point::new(pose[0], pose[1]);
         ApiState {
             algorithm: self.doc.algorithm.name().to_string(),
+            algorithms: bug_core::prelude::AlgorithmKind::ALL
+                .iter()
+                .map(|k| k.name().to_string())
+                .collect(),
             running: self.runner.is_running(),
             steps,
             path_length,

@@ -12,7 +12,16 @@ use eframe::App as _;
 fn state_reports_the_fields_the_api_promises() {
     let mut app = BugApp::default();
     let s: serde_json::Value = serde_json::from_str(&app.api_state_json()).expect("json");
-    for key in ["algorithm", "running", "steps", "path_length", "mode", "outcome", "map"] {
+    for key in [
+        "algorithm",
+        "algorithms",
+        "running",
+        "steps",
+        "path_length",
+        "mode",
+        "outcome",
+        "map",
+    ] {
         assert!(s.get(key).is_some(), "state() has {key}");
     }
     assert_eq!(s["map"]["width"], 640);
