@@ -66,13 +66,17 @@ function obstacleCount(img) {
 
 /**
  * On the full suite a run must reach the goal; on the smoke suite (WebGPU,
- * whose SwiftShader frames are too slow to wait for 20 000 steps) it must
- * advance and animate for a while, then it is stopped.
+ * whose SwiftShader frames are too slow to wait for whole runs) the page
+ * must load and draw, and each default run must advance and animate for a
+ * few seconds, then it is stopped. The tests of the app's own logic
+ * (drawing, import, reload, help) do not depend on the backend and run on
+ * the full suite only.
  */
 const full = config.suite === 'full';
+const fullOnly = full ? {} : { skip: 'smoke suite: backend-independent, run on the full suite' };
 
 async function runAndWatch(page, shot) {
-  const run = await observeRun(page, full ? config.runTimeoutMs : 15_000);
+  const run = await observeRun(page, full ? config.runTimeoutMs : 8_000);
   if (!full) await page.evaluate(() => window.bugsim.stop());
   await screenshot(page, shot);
   if (full && run.timedOut) {
@@ -140,7 +144,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     });
   }
 
-  test('draw an obstacle and place start and goal with the mouse; each algorithm runs to the goal', async () => {
+  test('draw an obstacle and place start and goal with the mouse; each algorithm runs to the goal', fullOnly, async () => {
     await clearMap(page);
     let sc = await scenario(page);
     assert.equal(obstacleCount(mapPicture(sc)), 0, 'Clear map leaves no obstacle');
@@ -177,13 +181,19 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     }
   });
 
-  test('import a PNG map through File → Open map…', async () => {
-    await neutral(page);
-    await page.mouse.click(...MENU.file);
-    await frames(page, 3);
-    const chooser = page.waitForEvent('filechooser', { timeout: 10_000 });
-    await page.mouse.click(...FILE.openMap);
-    await (await chooser).setFiles(join(config.maps, 'single_box.png'));
+  test('import a PNG map through File → Open map…', fullOnly, async () => {
+    // A slow frame can swallow the click that opens the menu: try again.
+    let chooser = null;
+    for (let attempt = 0; attempt < 3 && !chooser; attempt++) {
+      await neutral(page);
+      await page.mouse.click(...MENU.file);
+      await frames(page, 3);
+      const opened = page.waitForEvent('filechooser', { timeout: 8_000 }).catch(() => null);
+      await page.mouse.click(...FILE.openMap);
+      chooser = await opened;
+    }
+    assert.ok(chooser, 'File → Open map… opens a file picker');
+    await chooser.setFiles(join(config.maps, 'single_box.png'));
     const s = await waitForState(page, (st) => st.map.width === 400, 'the imported 400 × 240 map', 15_000);
     assert.deepEqual(s.map, { width: 400, height: 240 });
     assert.equal(s.error, null);
@@ -193,7 +203,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     await screenshot(page, '04-imported');
   });
 
-  test('a corrupt file dropped on the window shows an error and leaves the map unchanged', async () => {
+  test('a corrupt file dropped on the window shows an error and leaves the map unchanged', fullOnly, async () => {
     const before = await scenario(page);
     const bytes = Buffer.from('this is not a PNG picture\n').toString('base64');
     const transfer = await page.evaluateHandle((b64) => {
@@ -214,7 +224,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     assert.deepEqual(afterwards.params, before.params, 'the parameters are unchanged');
   });
 
-  test('after a reload the map and the parameters are still there', async () => {
+  test('after a reload the map and the parameters are still there', fullOnly, async () => {
     const changed = await scenario(page);
     changed.params.sensor_range = 140;
     changed.params.goal_tolerance = 1;
@@ -232,7 +242,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     await screenshot(page, '06-reloaded');
   });
 
-  test('the help opens on F1 and a hyperlink leads to another page with its own #help/ address', async () => {
+  test('the help opens on F1 and a hyperlink leads to another page with its own #help/ address', fullOnly, async () => {
     await neutral(page);
     await key(page, 'F1');
     await frames(page, 5);

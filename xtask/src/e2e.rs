@@ -7,10 +7,13 @@
 //! free loopback port from a thread of this process, and runs the Playwright
 //! tests (`xtask/e2e/app.test.mjs`, node's test runner) in headless Chromium
 //! once per rendering backend: WebGL2 (SwiftShader, the base flags) with the
-//! full suite, and WebGPU (Vulkan on SwiftShader) with the smoke suite —
-//! every test, but runs are watched for seconds instead of to the goal
-//! (`--webgpu-full` waits for them there too). Screenshots and measurements go to
-//! `target/e2e/`. Exits non-zero if any test on any backend fails.
+//! full suite, and WebGPU (Vulkan on SwiftShader) with the smoke suite — the
+//! page loads and draws on WebGPU and each default run advances and animates
+//! for a few seconds; the backend-independent tests (drawing, import, reload,
+//! help) are skipped there, since a WebGPU frame on SwiftShader takes about a
+//! second (`--webgpu-full` runs the full suite on WebGPU too). Screenshots and
+//! measurements go to `target/e2e/`. Exits non-zero if any test on any
+//! backend fails. `cargo xtask ci` runs it as its last step.
 
 use std::fs;
 use std::path::Path;
@@ -59,7 +62,8 @@ pub struct E2eArgs {
     #[arg(long = "backend", value_enum, default_values_t = [Backend::Webgl2, Backend::Webgpu])]
     pub backends: Vec<Backend>,
     /// Run the full suite on WebGPU too (by default WebGPU runs the smoke
-    /// suite: its SwiftShader frames are too slow to wait for whole runs).
+    /// suite: its SwiftShader frames are too slow to wait for whole runs and
+    /// every mouse test).
     #[arg(long)]
     pub webgpu_full: bool,
     /// Longest wait, in seconds, for one run to reach its end on the full suite.
