@@ -1,12 +1,13 @@
 //! Ray casting throughput on maps/default.png: 180-ray scans of range 150
-//! from random free poses, with the distance-field path and the exact DDA.
+//! from random free poses, with the distance-field path (as the sensor
+//! casts them, a fan per pose; and one ray at a time) and the exact DDA.
 
 use core::hint::black_box;
 use std::path::Path;
 
 use bug_core::geom::{Point, Pose, heading_vector};
 use bug_core::io::load_image_map;
-use bug_core::maxrange::{cast_ray_dda, cast_ray_marching};
+use bug_core::maxrange::{cast_fan_marching, cast_ray_dda, cast_ray_marching};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 /// Deterministic free poses (a small LCG; the bench needs no RNG crate).
@@ -45,6 +46,21 @@ fn bench(c: &mut Criterion) {
         .collect();
     let mut group = c.benchmark_group("raycast");
     group.throughput(Throughput::Elements(rays.len() as u64));
+    let fans: Vec<(Point, Vec<bug_core::geom::Vector>)> = rays
+        .chunks(180)
+        .map(|c| (c[0].0, c.iter().map(|r| r.1).collect()))
+        .collect();
+    group.bench_function("fan_180x256", |b| {
+        let mut out = Vec::with_capacity(180);
+        b.iter(|| {
+            let mut sum = 0.0;
+            for (o, dirs) in &fans {
+                cast_fan_marching(&map, *o, dirs, 150.0, &mut out);
+                sum += out.iter().map(|h| h.distance).sum::<f64>();
+            }
+            black_box(sum)
+        })
+    });
     group.bench_function("distance_field_180x256", |b| {
         b.iter(|| {
             let mut sum = 0.0;

@@ -159,6 +159,7 @@ impl RangeNoise {
 /// The parameter t at which the ray leaves a cell is always computed from
 /// the origin, (boundary − u0)·(1/dx), never accumulated, so both casters
 /// get the same bits for the same cell.
+#[derive(Clone, Copy)]
 struct GridRay {
     u0: f64,
     v0: f64,
@@ -183,6 +184,19 @@ impl GridRay {
             t_max: max_range / s,
         }
     }
+
+    /// The ray from the same origin and range in direction `dir`: the same
+    /// bits as [`GridRay::new`] with that direction.
+    fn toward(base: &Self, dir: Vector) -> Self {
+        let inv = |d: f64| if d == 0.0 { 0.0 } else { 1.0 / d };
+        Self {
+            dx: dir.x,
+            dy: dir.y,
+            inv_dx: inv(dir.x),
+            inv_dy: inv(dir.y),
+            ..*base
+        }
+    }
 }
 
 fn miss(max_range: f64) -> RayHit {
@@ -192,70 +206,200 @@ fn miss(max_range: f64) -> RayHit {
     }
 }
 
-/// Walks cells from (col, row) until an obstacle or the range; with `jumps`
-/// the walk leaps ahead on the distance field when far from everything.
-fn walk(map: &OccupancyGrid, ray: &GridRay, mut col: i64, mut row: i64, max_range: f64, jumps: bool) -> RayHit {
-    let (w, h) = (i64::from(map.width()), i64::from(map.height()));
-    let (cells, clear) = (map.cells(), map.square_clearances());
-    let step_col = if ray.dx > 0.0 { 1 } else { -1 };
-    // Rows grow downward while v grows upward.
-    let step_row = if ray.dy > 0.0 { -1 } else { 1 };
-    let off_x = if ray.dx > 0.0 { 1 } else { 0 };
-    let off_y = if ray.dy > 0.0 { 1 } else { 0 };
-    let exit = |col: i64, row: i64| {
-        let tx = if ray.dx == 0.0 {
+/// The map as the walkers read it, looked up once per fan.
+struct GridView<'a> {
+    w: i64,
+    h: i64,
+    /// Index of the first cell of the bottom row, (h − 1)·w.
+    top: i64,
+    cells: &'a [bool],
+    clear: &'a [f32],
+}
+
+impl<'a> GridView<'a> {
+    fn new(map: &'a OccupancyGrid) -> Self {
+        Self {
+            w: i64::from(map.width()),
+            h: i64::from(map.height()),
+            top: (i64::from(map.height()) - 1) * i64::from(map.width()),
+            cells: map.cells(),
+            clear: map.square_clearances(),
+        }
+    }
+}
+
+/// One ray's walk through the grid, advanced one leap or one cell at a time
+/// so that several rays can be interleaved (see [`cast_fan_marching`]).
+/// Cells are counted as (col, j) with j from the bottom, like v.
+#[derive(Clone, Copy)]
+struct Walker {
+    ray: GridRay,
+    col: i64,
+    j: i64,
+    idx: usize,
+    t_here: f64,
+    /// Parameters at which the ray leaves the current column / row; NaN
+    /// after a leap (recomputed on the next cell step).
+    tx: f64,
+    ty: f64,
+    step_col: i64,
+    step_j: i64,
+    off_x: i64,
+    off_y: i64,
+}
+
+/// How one advance of a [`Walker`] ended.
+enum Advance {
+    /// Still walking.
+    On,
+    /// Reached the range without meeting an obstacle.
+    Miss,
+    /// Entered obstacle cell (col, row) at parameter t.
+    Hit(i64, i64, f64),
+}
+
+impl Walker {
+    /// Starts at the ray's origin cell; the cell itself as the error when
+    /// it is an obstacle (or outside the grid).
+    fn start(map: &OccupancyGrid, ray: GridRay) -> Result<Self, (i64, i64)> {
+        let col = floor_i64(ray.u0);
+        let j = floor_i64(ray.v0);
+        let row = i64::from(map.height()) - 1 - j;
+        if map.is_occupied(col, row) {
+            return Err((col, row));
+        }
+        let (step_col, off_x) = if ray.dx > 0.0 { (1, 1) } else { (-1, 0) };
+        let (step_j, off_y) = if ray.dy > 0.0 { (1, 1) } else { (-1, 0) };
+        Ok(Self {
+            idx: (row * i64::from(map.width()) + col) as usize,
+            ray,
+            col,
+            j,
+            t_here: 0.0,
+            tx: f64::NAN,
+            ty: f64::NAN,
+            step_col,
+            step_j,
+            off_x,
+            off_y,
+        })
+    }
+
+    /// A fresh walker from the same origin cell in direction `dir`.
+    fn toward(&self, dir: Vector) -> Self {
+        let ray = GridRay::toward(&self.ray, dir);
+        let (step_col, off_x) = if ray.dx > 0.0 { (1, 1) } else { (-1, 0) };
+        let (step_j, off_y) = if ray.dy > 0.0 { (1, 1) } else { (-1, 0) };
+        Self {
+            ray,
+            step_col,
+            step_j,
+            off_x,
+            off_y,
+            ..*self
+        }
+    }
+
+    /// Moves to the cell holding the point at `t_here`, known to be inside
+    /// the grid (the border ring counts as obstacle in the clearance).
+    #[inline(always)]
+    fn locate(&mut self, g: &GridView<'_>) {
+        self.col = floor_inside(self.ray.u0 + self.t_here * self.ray.dx);
+        self.j = floor_inside(self.ray.v0 + self.t_here * self.ray.dy);
+        self.idx = (g.top - self.j * g.w + self.col) as usize;
+        self.tx = f64::NAN;
+    }
+
+    /// Where the ray leaves column `col`: always from the origin, so both
+    /// casters get the same bits.
+    #[inline(always)]
+    fn exit_x(&self, col: i64) -> f64 {
+        if self.ray.dx == 0.0 {
             f64::INFINITY
         } else {
-            ((col + off_x) as f64 - ray.u0) * ray.inv_dx
-        };
-        let ty = if ray.dy == 0.0 {
+            ((col + self.off_x) as f64 - self.ray.u0) * self.ray.inv_dx
+        }
+    }
+
+    /// Where the ray leaves the row `j` cells from the bottom.
+    #[inline(always)]
+    fn exit_y(&self, j: i64) -> f64 {
+        if self.ray.dy == 0.0 {
             f64::INFINITY
         } else {
-            // j = h − 1 − row counts cells from the bottom.
-            ((h - 1 - row + off_y) as f64 - ray.v0) * ray.inv_dy
-        };
-        (tx, ty)
-    };
-    // The start cell is free (checked by `cast`) and inside the grid.
-    let mut idx = (row * w + col) as usize;
-    let mut t_here = 0.0;
-    loop {
+            ((j + self.off_y) as f64 - self.ray.v0) * self.ray.inv_dy
+        }
+    }
+
+    /// One leap on the distance field (with `jumps`) or one cell of the
+    /// exact walk.
+    #[inline(always)]
+    fn advance(&mut self, g: &GridView<'_>, jumps: bool) -> Advance {
         if jumps {
             // Every point of this cell is at least the square clearance from
-            // every obstacle square; leap a hundredth of a cell short of
-            // that (far more than the landing point's rounding error) and
-            // keep leaping while the field allows.
-            let safe = f64::from(clear[idx]) - 0.01;
-            if safe >= 1.0 {
-                t_here += safe;
-                if t_here > ray.t_max {
-                    return miss(max_range);
+            // every obstacle square: a leap that long, less a hundredth of a
+            // cell (far more than the landing point's rounding error), is
+            // free. Square clearances are 0, 1, √2, …: a leap of 0.99 still
+            // beats a cell step.
+            let r = f64::from(g.clear[self.idx]) - 0.01;
+            if r >= 0.5 {
+                self.t_here += r;
+                if self.t_here > self.ray.t_max {
+                    return Advance::Miss;
                 }
-                col = floor_i64(ray.u0 + t_here * ray.dx);
-                row = h - 1 - floor_i64(ray.v0 + t_here * ray.dy);
-                idx = (row * w + col) as usize;
-                continue;
+                self.locate(g);
+                return Advance::On;
             }
         }
-        let (tx, ty) = exit(col, row);
-        let t = tx.min(ty);
-        if t > ray.t_max {
-            return miss(max_range);
+        if self.tx.is_nan() {
+            self.tx = self.exit_x(self.col);
+            self.ty = self.exit_y(self.j);
         }
-        if tx < ty {
-            col += step_col;
+        let t = self.tx.min(self.ty);
+        if t > self.ray.t_max {
+            return Advance::Miss;
+        }
+        if self.tx < self.ty {
+            self.col += self.step_col;
+            self.tx = self.exit_x(self.col);
         } else {
-            row += step_row;
+            self.j += self.step_j;
+            self.ty = self.exit_y(self.j);
         }
-        if col < 0 || row < 0 || col >= w || row >= h {
-            return hit(map, col, row, t);
+        let (col, row) = (self.col, g.h - 1 - self.j);
+        if col < 0 || row < 0 || col >= g.w || row >= g.h {
+            return Advance::Hit(col, row, t);
         }
-        idx = (row * w + col) as usize;
-        if cells[idx] {
-            return hit(map, col, row, t);
+        self.idx = (row * g.w + col) as usize;
+        if g.cells[self.idx] {
+            return Advance::Hit(col, row, t);
         }
-        t_here = t;
+        // After a leap that landed on a cell side, the walk may have started
+        // in the cell behind; its exit then lies before the landing point.
+        self.t_here = self.t_here.max(t);
+        Advance::On
     }
+}
+
+/// The hit an ended walk reports.
+fn ended(map: &OccupancyGrid, a: &Advance, max_range: f64) -> Option<RayHit> {
+    match *a {
+        Advance::On => None,
+        Advance::Miss => Some(miss(max_range)),
+        Advance::Hit(col, row, t) => Some(hit(map, col, row, t)),
+    }
+}
+
+/// ⌊x⌋ for 0 ≤ x < 2⁵¹ by the round-to-nearest trick (adding 1.5·2⁵² puts
+/// the integer part in the mantissa's low bits), four instructions instead
+/// of a saturating conversion. On an exact integer it may give x − 1: the
+/// landing point then lies on the shared side of two cells, inside both, so
+/// either cell's clearance bounds it, and the cell walk resumes from the
+/// cell behind (never moving the walk's parameter back).
+#[inline(always)]
+fn floor_inside(x: f64) -> i64 {
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    ((x - 0.5) + MAGIC).to_bits() as i64 - MAGIC.to_bits() as i64
 }
 
 /// ⌊x⌋ as an integer, exact for every finite x in i64 range (and much
@@ -274,13 +418,16 @@ fn hit(map: &OccupancyGrid, col: i64, row: i64, t: f64) -> RayHit {
 }
 
 fn cast(map: &OccupancyGrid, origin: Point, dir: Vector, max_range: f64, jumps: bool) -> RayHit {
-    let ray = GridRay::new(map, origin, dir, max_range);
-    let col = floor_i64(ray.u0);
-    let row = i64::from(map.height()) - 1 - floor_i64(ray.v0);
-    if map.is_occupied(col, row) {
-        return hit(map, col, row, 0.0);
+    let mut walker = match Walker::start(map, GridRay::new(map, origin, dir, max_range)) {
+        Ok(w) => w,
+        Err((col, row)) => return hit(map, col, row, 0.0),
+    };
+    let g = GridView::new(map);
+    loop {
+        if let Some(h) = ended(map, &walker.advance(&g, jumps), max_range) {
+            return h;
+        }
     }
-    walk(map, &ray, col, row, max_range, jumps)
 }
 
 /// Exact cell-by-cell ray cast: distance to the first obstacle cell (the map
@@ -295,6 +442,78 @@ pub fn cast_ray_marching(map: &OccupancyGrid, origin: Point, dir: Vector, max_ra
     cast(map, origin, dir, max_range, true)
 }
 
+/// Rays walked side by side by [`cast_fan_marching`]: enough independent
+/// work to hide the latency of one ray's leap-load-leap chain.
+const LANES: usize = 4;
+
+/// [`cast_ray_marching`] for many rays from one origin, into `out` (cleared
+/// first) in the order of `dirs`. Each ray gives exactly what the single
+/// cast gives; the rays are only interleaved, [`LANES`] at a time, so that
+/// the processor overlaps their dependent loads.
+pub fn cast_fan_marching(map: &OccupancyGrid, origin: Point, dirs: &[Vector], max_range: f64, out: &mut Vec<RayHit>) {
+    out.clear();
+    let first = GridRay::new(map, origin, Vector::new(1.0, 0.0), max_range);
+    let base = match Walker::start(map, first) {
+        Ok(w) => w,
+        Err((col, row)) => {
+            // Every ray starts in the obstacle.
+            out.resize(dirs.len(), hit(map, col, row, 0.0));
+            return;
+        }
+    };
+    out.resize(dirs.len(), miss(max_range));
+    let g = GridView::new(map);
+    // The first leap is the same for every ray: taken once here (0 + r is
+    // r, so the bits match a single cast's).
+    let r0 = f64::from(g.clear[base.idx]) - 0.01;
+    let launch = |k: usize| {
+        let mut w = base.toward(dirs[k]);
+        if r0 >= 0.5 && r0 <= w.ray.t_max {
+            w.t_here = r0;
+            w.locate(&g);
+        }
+        w
+    };
+    if dirs.len() < LANES {
+        for (k, h) in out.iter_mut().enumerate() {
+            let mut w = launch(k);
+            *h = loop {
+                if let Some(h) = ended(map, &w.advance(&g, true), max_range) {
+                    break h;
+                }
+            };
+        }
+        return;
+    }
+    let mut ids: [usize; LANES] = core::array::from_fn(|k| k);
+    let mut lanes: [Walker; LANES] = core::array::from_fn(launch);
+    let mut next = LANES;
+    // Steady state: every lane busy, a finished ray replaced at once.
+    while next < dirs.len() {
+        for (id, lane) in ids.iter_mut().zip(&mut lanes) {
+            if let Some(h) = ended(map, &lane.advance(&g, true), max_range) {
+                out[*id] = h;
+                if next < dirs.len() {
+                    (*id, *lane) = (next, launch(next));
+                    next += 1;
+                } else {
+                    *id = usize::MAX;
+                }
+            }
+        }
+    }
+    // Drain the last rays.
+    for (id, lane) in ids.iter().zip(&mut lanes) {
+        if *id != usize::MAX {
+            out[*id] = loop {
+                if let Some(h) = ended(map, &lane.advance(&g, true), max_range) {
+                    break h;
+                }
+            };
+        }
+    }
+}
+
 /// Scans the map from `pose` (the sensor detection block). With `noise`,
 /// each return is perturbed and clamped to [0, range].
 pub fn scan(pose: &Pose, spec: &SensorSpec, map: &OccupancyGrid, mut noise: Option<&mut RangeNoise>) -> Scan {
@@ -306,19 +525,24 @@ pub fn scan(pose: &Pose, spec: &SensorSpec, map: &OccupancyGrid, mut noise: Opti
     // per scan instead of two per ray; the drift over 7200 rays stays below
     // 1e-12 rad and is the same on every target (plain IEEE arithmetic).
     let (s_inc, c_inc) = (libm::sin(spec.resolution), libm::cos(spec.resolution));
+    let mut dirs = Vec::with_capacity(n);
     let mut dir = heading_vector(pose.theta + angle_min);
     for k in 0..n {
         if k > 0 {
             dir = Vector::new(c_inc * dir.x - s_inc * dir.y, s_inc * dir.x + c_inc * dir.y);
         }
-        let h = cast_ray_marching(map, pose.position(), dir, spec.range);
+        dirs.push(dir);
+    }
+    let mut hits = Vec::new();
+    cast_fan_marching(map, pose.position(), &dirs, spec.range, &mut hits);
+    for (h, dir) in hits.iter().zip(&dirs) {
         let mut r = h.distance;
         if h.cell.is_some() {
             if let Some(nz) = noise.as_deref_mut() {
                 r = (r + nz.sample()).clamp(0.0, spec.range);
             }
             if r < spec.range {
-                points.push(pose.position() + dir * r);
+                points.push(pose.position() + *dir * r);
             }
         }
         ranges.push(r);
@@ -364,6 +588,31 @@ mod tests {
         let d = heading_vector(PI / 3.0);
         let h = cast_ray_dda(&m, o, d, 150.0);
         assert!((h.distance - 29.5 / (PI / 3.0).sin()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn rays_from_a_cell_corner_end_and_agree_with_the_cell_walk() {
+        // Leaps from an integer origin along (almost) an axis land exactly on
+        // cell sides, where the cheap floor may pick the cell behind: the
+        // walk must still end, at the exact cell walk's hit.
+        let m = room();
+        let o = Point::new(20.0, 30.0);
+        let (s_inc, c_inc) = (libm::sin(PI / 180.0), libm::cos(PI / 180.0));
+        let mut dirs = alloc::vec![Vector::new(1.0, 0.0)];
+        for _ in 1..360 {
+            let d = dirs[dirs.len() - 1];
+            dirs.push(Vector::new(c_inc * d.x - s_inc * d.y, s_inc * d.x + c_inc * d.y));
+        }
+        dirs.push(Vector::new(6.123_233_995_736_766e-17, -1.0));
+        let mut fan = Vec::new();
+        cast_fan_marching(&m, o, &dirs, 150.0, &mut fan);
+        for (h, &d) in fan.iter().zip(&dirs) {
+            let exact = cast_ray_dda(&m, o, d, 150.0);
+            assert_eq!(*h, exact, "{d:?}");
+            assert_eq!(cast_ray_marching(&m, o, d, 150.0), exact, "{d:?}");
+        }
+        // Straight down from y = 30 meets the bottom border after 30.
+        assert_eq!(fan[360].distance, 30.0);
     }
 
     #[test]

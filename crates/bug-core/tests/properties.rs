@@ -7,7 +7,7 @@ use bug_core::collision::{Body, body_clearance, body_collides};
 use bug_core::drive::{DriveLimits, Motion, drive};
 use bug_core::geom::{Point, Pose, Side, Vector, heading_vector};
 use bug_core::map::OccupancyGrid;
-use bug_core::maxrange::{SensorSpec, cast_ray_dda, cast_ray_marching, scan};
+use bug_core::maxrange::{SensorSpec, cast_fan_marching, cast_ray_dda, cast_ray_marching, scan};
 use bug_core::tentacle::{TentacleSet, predict};
 use proptest::prelude::*;
 
@@ -61,6 +61,24 @@ proptest! {
             let fast = cast_ray_marching(&map, o, d, range);
             prop_assert_eq!(exact, fast, "origin {:?} angle {}", o, a);
             prop_assert!(exact.distance >= 0.0 && exact.distance <= range);
+        }
+    }
+
+    #[test]
+    fn a_fan_of_rays_returns_what_each_ray_alone_returns(
+        map in arb_map(),
+        fx in 0.0f64..1.0, fy in 0.0f64..1.0,
+        angles in prop::collection::vec(-4.0f64..4.0, 0..60),
+        range in 1.0f64..200.0,
+    ) {
+        // Origins anywhere, obstacle cells included (every ray then hits at 0).
+        let o = inside(&map, fx, fy);
+        let dirs: Vec<_> = angles.iter().map(|&a| heading_vector(a)).collect();
+        let mut fan = Vec::new();
+        cast_fan_marching(&map, o, &dirs, range, &mut fan);
+        prop_assert_eq!(fan.len(), dirs.len());
+        for (h, d) in fan.iter().zip(&dirs) {
+            prop_assert_eq!(*h, cast_ray_dda(&map, o, *d, range), "origin {:?} dir {:?}", o, d);
         }
     }
 
