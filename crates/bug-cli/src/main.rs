@@ -50,15 +50,45 @@ enum Command {
     Map(mapcmd::MapCommand),
 }
 
+/// Clap's multi-line usage error as one line: its message, what it lists
+/// (missing arguments, tips), and where to read more.
+fn usage_error_line(rendered: &str) -> String {
+    let parts: Vec<&str> = rendered
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:"))
+        .filter(|l| !l.is_empty() && !l.starts_with("For more information"))
+        .collect();
+    let mut line = String::from("bugsim: ");
+    for (i, part) in parts.iter().enumerate() {
+        let part = part.strip_prefix("error: ").unwrap_or(part);
+        if i > 0 {
+            line.push_str(if parts[i - 1].ends_with(':') {
+                " "
+            } else if part.starts_with('-') || part.starts_with('<') {
+                ", "
+            } else {
+                "; "
+            });
+        }
+        line.push_str(part);
+    }
+    line.push_str(" (try --help)");
+    line
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {
-            // Help and version go to stdout with success; usage errors are
-            // one line plus clap's hint, exit 2.
-            let code = if e.use_stderr() { 2 } else { 0 };
-            let _ = e.print();
-            return ExitCode::from(code);
+            // Help and version go to stdout with success; a usage error is
+            // one line on stderr, exit 2.
+            if !e.use_stderr() {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("{}", usage_error_line(&e.render().to_string()));
+            return ExitCode::from(2);
         }
     };
     let result = match &cli.command {

@@ -181,14 +181,16 @@ fn run_errors_are_one_line_each() {
         &run(&["--algo", "arc-bug", "--set", "warp=1"]),
         "--set warp=1: unknown parameter 'warp'",
     );
-    // Flag values clap rejects: its message and hint, exit 2.
-    let o = run(&["--algo", "arc-bug", "--scale", "0"]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("'0' is not auto, native or a positive number"),
-        "{}",
-        stderr(&o)
+    // Flag values and arguments clap rejects: its message as one line too.
+    assert_error(
+        &run(&["--algo", "arc-bug", "--scale", "0"]),
+        "'0' is not auto, native or a positive number",
     );
+    assert_error(
+        &run_in(t.path(), &["run", "--map", &m]),
+        "the following required arguments were not provided: --algo <ALGO>, --start <START>",
+    );
+    assert_error(&run_in(t.path(), &["runn"]), "unrecognized subcommand 'runn'");
     assert_error(
         &run_in(
             t.path(),
