@@ -1,7 +1,8 @@
 // Watching a run from inside the page: every animation frame records the
-// time and `bugsim.state().steps` until the run ends, so the tests get the
-// simulation speed (steps per second at the app's maximum speed) and the
-// frame times while the view animates.
+// time, `bugsim.state().steps` and the app's own frame-cost estimate until
+// the run ends, so the tests get the simulation speed (steps per second at
+// the app's maximum speed), the frame times while the view animates, and
+// how a frame splits into painting and stepping.
 
 /** Samples each animation frame until the run ends (or `timeout` ms pass). */
 export async function observeRun(page, timeout = 180_000) {
@@ -14,15 +15,19 @@ export async function observeRun(page, timeout = 180_000) {
         };
         const t = [];
         const steps = [];
+        const overhead = [];
+        const budget = [];
         const tick = (now) => {
           const s = read();
           t.push(now);
           steps.push(s.steps);
+          if (s.frame_overhead_ms != null) overhead.push(s.frame_overhead_ms);
+          budget.push(s.step_budget_ms);
           const timedOut = now - t[0] > limit;
           if (s.outcome !== null || (!s.running && steps.length > 2) || timedOut) {
             // A run that outlives the test is stopped, so it cannot slow the next one.
             if (timedOut) window.bugsim.stop();
-            done({ t, steps, outcome: s.outcome, timedOut });
+            done({ t, steps, overhead, budget, outcome: s.outcome, timedOut });
           } else {
             requestAnimationFrame(tick);
           }
@@ -52,5 +57,8 @@ export function summarise(run) {
     frame_ms_median: round(quantile(deltas, 0.5)),
     frame_ms_p95: round(quantile(deltas, 0.95)),
     frame_ms_max: round(deltas[deltas.length - 1] ?? 0),
+    // What the app measured itself: a frame's cost besides stepping, and its stepping budget.
+    paint_ms_median: round(quantile([...(run.overhead ?? [])].sort((a, b) => a - b), 0.5)),
+    step_budget_ms_median: round(quantile([...(run.budget ?? [])].sort((a, b) => a - b), 0.5)),
   };
 }

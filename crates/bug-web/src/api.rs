@@ -52,6 +52,11 @@ pub struct ApiState {
     pub leaves: usize,
     /// The latest error shown, if any.
     pub error: Option<String>,
+    /// Milliseconds a frame takes besides stepping (painting and the rest),
+    /// smoothed; `null` until a run has drawn two frames.
+    pub frame_overhead_ms: Option<f64>,
+    /// Milliseconds the next frame at max speed steps for.
+    pub step_budget_ms: f64,
 }
 
 impl BugApp {
@@ -97,6 +102,8 @@ impl BugApp {
             hits,
             leaves,
             error: self.notices.last_error().map(str::to_string),
+            frame_overhead_ms: self.runner.frame_overhead().map(|d| d.as_secs_f64() * 1e3),
+            step_budget_ms: self.runner.budget().as_secs_f64() * 1e3,
         }
     }
 

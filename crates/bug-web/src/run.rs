@@ -184,6 +184,12 @@ impl Runner {
         self.overhead.map_or(FIRST_BUDGET, step_budget)
     }
 
+    /// The smoothed time of a frame besides stepping (building, painting and
+    /// presenting the window), once a run has drawn two frames.
+    pub fn frame_overhead(&self) -> Option<Duration> {
+        self.overhead
+    }
+
     /// Runs to the end without a time budget (tests and automation).
     pub fn finish(&mut self, doc: &Document) -> Result<Report, ParamError> {
         self.start(doc)?;
