@@ -223,9 +223,9 @@ fn sample_svg(sample: Sample, x: f64, y: f64, u: f64) -> String {
     }
 }
 
-/// The legend: one row per element of the picture.
-fn legend(out: &mut String, width_px: f64, u: f64, ghost_label: &str) {
-    let rows: [(&str, Sample); 12] = [
+/// The legend's rows: one per element of the picture.
+fn legend_rows(ghost_label: &str) -> [(&str, Sample); 12] {
+    [
         ("trail", Sample::Line(colour::TRAIL, false)),
         ("start S", Sample::Glyph("start")),
         ("goal T", Sample::Glyph("goal")),
@@ -238,12 +238,59 @@ fn legend(out: &mut String, width_px: f64, u: f64, ghost_label: &str) {
         ("antenna (hit)", Sample::Outline(colour::ANTENNA_HIT, "none")),
         ("tentacle driven", Sample::Line(colour::TENTACLE, true)),
         ("sensor returns", Sample::Dot),
-    ];
+    ]
+}
+
+/// Width and height of the legend box in pixels.
+fn legend_size(u: f64, ghost_label: &str) -> (f64, f64) {
+    let rows = legend_rows(ghost_label);
     let longest = rows.iter().map(|(t, _)| t.chars().count()).max().unwrap_or(0) as f64;
+    (7.0 * u + longest * 2.1 * u, 4.5 * u * rows.len() as f64 + 2.0 * u)
+}
+
+/// The top-left corner of the legend: of six places along the top and
+/// bottom edges (top right first), the one whose box hides the fewest
+/// markers, then the fewest trail points, so the legend keeps off S, T, H,
+/// L and the car whenever the picture has room for that.
+fn legend_corner(
+    size: (f64, f64),
+    picture: (f64, f64),
+    u: f64,
+    markers: &[(f64, f64)],
+    trail: &[(f64, f64)],
+) -> (f64, f64) {
+    let (box_w, box_h) = size;
+    let (w, h) = picture;
+    let (left, right) = (2.0 * u, w - box_w - 2.0 * u);
+    let centre = (w - box_w) / 2.0;
+    // The bottom corners stay above the caption line.
+    let (top, bottom) = (2.0 * u, h - box_h - 6.0 * u);
+    let hidden = |x0: f64, y0: f64, pts: &[(f64, f64)]| {
+        pts.iter()
+            .filter(|&&(x, y)| {
+                x >= x0 - 3.0 * u && x <= x0 + box_w + 3.0 * u && y >= y0 - 3.0 * u && y <= y0 + box_h + 3.0 * u
+            })
+            .count()
+    };
+    [
+        (right, top),
+        (left, top),
+        (centre, top),
+        (right, bottom),
+        (left, bottom),
+        (centre, bottom),
+    ]
+    .into_iter()
+    .filter(|&(x0, y0)| x0 >= 0.0 && y0 >= 0.0)
+    .min_by_key(|&(x0, y0)| (hidden(x0, y0, markers), hidden(x0, y0, trail)))
+    .unwrap_or((right.max(0.0), top))
+}
+
+/// The legend box with its top-left corner at (x0, y0).
+fn legend(out: &mut String, (x0, y0): (f64, f64), u: f64, ghost_label: &str) {
+    let rows = legend_rows(ghost_label);
     let row_h = 4.5 * u;
-    let (box_w, box_h) = (7.0 * u + longest * 2.1 * u, row_h * rows.len() as f64 + 2.0 * u);
-    let x0 = width_px - box_w - 2.0 * u;
-    let y0 = 2.0 * u;
+    let (box_w, box_h) = legend_size(u, ghost_label);
     let _ = write!(
         out,
         r##"<g id="legend" font-family="{FONT_FAMILY}" font-size="{:.1}"><rect x="{x0:.2}" y="{y0:.2}" width="{box_w:.2}" height="{box_h:.2}" fill="white" fill-opacity="0.95" stroke="{}" stroke-width="1"/>"##,
@@ -364,8 +411,45 @@ pub fn frame_to_svg(map: &OccupancyGrid, frame: &Frame, opts: &SvgOptions<'_>) -
     }
     if opts.legend {
         // Text stays small on large pictures: the legend must not hide the map.
-        legend(&mut s, w, u.min(4.0), opts.ghost_label);
+        let lu = u.min(4.0);
+        let mut markers: Vec<(f64, f64)> = [frame.start.position(), frame.goal]
+            .into_iter()
+            .chain(frame.hits.iter().copied())
+            .chain(frame.leaves.iter().copied())
+            .chain(frame.collision)
+            .chain(frame.body.iter().copied())
+            .map(|p| view.px(p))
+            .collect();
+        markers.extend(
+            frame
+                .antennae
+                .iter()
+                .flat_map(|a| a.polygon.iter().map(|&p| view.px(p))),
+        );
+        let trail: Vec<(f64, f64)> = frame.trail.iter().map(|&p| view.px(p)).collect();
+        let size = legend_size(lu, opts.ghost_label);
+        let corner = legend_corner(size, (w, h), lu, &markers, &trail);
+        legend(&mut s, corner, lu, opts.ghost_label);
     }
     s.push_str("</svg>\n");
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::legend_corner;
+
+    #[test]
+    fn the_legend_keeps_off_the_markers() {
+        let (size, picture, u) = ((100.0, 50.0), (400.0, 300.0), 1.0);
+        // Nothing to hide: top right.
+        assert_eq!(legend_corner(size, picture, u, &[], &[]), (298.0, 2.0));
+        // The goal in the top-right corner: top left.
+        assert_eq!(legend_corner(size, picture, u, &[(350.0, 20.0)], &[]), (2.0, 2.0));
+        // Markers in both top corners, trail along the top middle: a bottom
+        // place, right first (bottom edge above the caption: 300 − 50 − 6).
+        let markers = [(350.0, 20.0), (20.0, 20.0)];
+        let trail = [(200.0, 30.0)];
+        assert_eq!(legend_corner(size, picture, u, &markers, &trail), (298.0, 244.0));
+    }
 }
