@@ -2,7 +2,8 @@
 //! patent's defaults, so users can compare machines and algorithms.
 //!
 //! - `rays_per_s`: 180-ray fans of range 150 (the sensor's rays) cast with
-//!   the distance-field marcher from deterministic random free poses;
+//!   the distance-field marcher, a fan per pose as the sensor casts a scan,
+//!   from deterministic random free poses;
 //! - `steps_per_s`: full `Simulation::step()` (all seven blocks) of arc Bug
 //!   once it is boundary following on the default scenario;
 //! - `runs_per_s`: whole default scenarios at step 1.0, per algorithm.
@@ -14,7 +15,7 @@ use std::time::Instant;
 
 use anyhow::{Result, bail};
 use bug_core::geom::{Point, Vector, heading_vector};
-use bug_core::maxrange::cast_ray_marching;
+use bug_core::maxrange::cast_fan_marching;
 use bug_core::prelude::*;
 use clap::Args;
 
@@ -70,23 +71,24 @@ fn free_poses(map: &OccupancyGrid, n: usize) -> Vec<Pose> {
 }
 
 fn rays_per_s(map: &OccupancyGrid, budget: Duration) -> f64 {
-    let rays: Vec<(Point, Vector)> = free_poses(map, 256)
+    // One fan of 180 rays per pose, cast the way the sensor block casts a scan.
+    let fans: Vec<(Point, Vec<Vector>)> = free_poses(map, 256)
         .iter()
-        .flat_map(|p| {
-            (0..180).map(move |k| {
-                (
-                    p.position(),
-                    heading_vector(p.theta + (f64::from(k) - 89.5).to_radians()),
-                )
-            })
+        .map(|p| {
+            let dirs = (0..180)
+                .map(|k| heading_vector(p.theta + (f64::from(k) - 89.5).to_radians()))
+                .collect();
+            (p.position(), dirs)
         })
         .collect();
     let mut sink = 0.0;
+    let mut hits = Vec::with_capacity(180);
     let rate = measure(budget, || {
-        for &(o, d) in &rays {
-            sink += cast_ray_marching(map, o, d, 150.0).distance;
+        for (o, dirs) in &fans {
+            cast_fan_marching(map, *o, dirs, 150.0, &mut hits);
+            sink += hits.iter().map(|h| h.distance).sum::<f64>();
         }
-        rays.len() as u64
+        (fans.len() * 180) as u64
     });
     core::hint::black_box(sink);
     rate
