@@ -9,7 +9,7 @@ import assert from 'node:assert/strict';
 import { readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { after, before, describe, test } from 'node:test';
-import { gzipSync } from 'node:zlib';
+import { brotliCompressSync, constants as zlib, gzipSync } from 'node:zlib';
 
 import {
   appUrl,
@@ -259,10 +259,14 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     await screenshot(page, '08-help-linked');
   });
 
-  test('measure the module size', () => {
+  test('measure the module size (raw, gzip -9, brotli 9)', () => {
     const wasm = readFileSync(config.wasm);
     measurements.wasm_bytes = statSync(config.wasm).size;
     measurements.wasm_gzip_bytes = gzipSync(wasm, { level: 9 }).length;
+    // Quality 9, not 11: 11 squeezes another tenth but takes 40 s here.
+    const quality = { [zlib.BROTLI_PARAM_QUALITY]: 9, [zlib.BROTLI_PARAM_SIZE_HINT]: wasm.length };
+    measurements.wasm_brotli9_bytes = brotliCompressSync(wasm, { params: quality }).length;
     assert.ok(measurements.wasm_gzip_bytes < measurements.wasm_bytes);
+    assert.ok(measurements.wasm_brotli9_bytes < measurements.wasm_gzip_bytes);
   });
 });

@@ -3,7 +3,9 @@
 //! Installs what the tests need without prompting (Debian's `chromium` through
 //! apt-get, Node.js if absent, the pinned `playwright-core` through `npm ci` in
 //! `xtask/e2e`), builds the release site, runs `bugsim run` on the default
-//! scenario of each algorithm for the reference numbers, serves the site on a
+//! scenario of each algorithm for the reference numbers (the dev-profile
+//! binary `cargo test` has already built in CI: the numbers must not depend
+//! on the profile any more than on the target), serves the site on a
 //! free loopback port from a thread of this process, and runs the Playwright
 //! tests (`xtask/e2e/app.test.mjs`, node's test runner) in headless Chromium
 //! once per rendering backend: WebGL2 (SwiftShader, the base flags) with the
@@ -163,7 +165,6 @@ fn reference_run(root: &Path, algo: &str, json: &Path) -> Result<()> {
         .args([
             "run",
             "--quiet",
-            "--release",
             "-p",
             "bug-cli",
             "--",
