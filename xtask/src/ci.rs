@@ -1,8 +1,10 @@
 //! `cargo xtask ci`: everything CI checks, in one command a developer can
 //! run too. It installs the rustup targets it needs, runs each step in
 //! order, prints how long each took, and fails on the first failing step.
-//! The browser tests (`cargo xtask e2e`) are not a CI step yet: they have
-//! not passed end to end on this machine (see the open web-GUI issue).
+//! The last step is the browser tests, `cargo xtask e2e --no-build`: it
+//! tests the release site the step before it built, installing Chromium
+//! (apt-get, only if `/usr/bin/chromium` is absent) and the pinned
+//! playwright-core (`npm ci`) itself, so a fresh clone needs nothing more.
 
 use std::process::Command;
 use std::time::Instant;
@@ -72,6 +74,11 @@ fn steps() -> Vec<Step> {
             env: &[("RUSTDOCFLAGS", "-D warnings")],
         },
         step("wasm32 site build (release)", "cargo", &["xtask", "web", "--release"]),
+        step(
+            "browser tests (headless Chromium)",
+            "cargo",
+            &["xtask", "e2e", "--no-build"],
+        ),
     ]
 }
 
