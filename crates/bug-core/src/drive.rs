@@ -4,7 +4,8 @@
 //! the patent's two algorithms need: a pure rotation on the spot (polyline
 //! Bug), a straight line, and a constant-radius arc (arc Bug). Each call
 //! moves by at most one step: a straight or arc step covers at most `step`
-//! of path, a rotation turns at most `max_turn`.
+//! of path, a rotation turns at most `max_turn`. A negative distance drives
+//! the straight or arc step backwards (reversing, as a car can).
 
 use crate::geom::{Pose, Side};
 
@@ -21,13 +22,14 @@ pub enum Motion {
         /// Signed angle.
         angle: f64,
     },
-    /// Drive straight ahead by `distance`, clamped to one step.
+    /// Drive straight ahead by `distance` (backwards when negative),
+    /// clamped to one step.
     Straight {
         /// Path length wanted.
         distance: f64,
     },
     /// Drive along a circle of `radius` turning to `side`, by `distance` of
-    /// path, clamped to one step.
+    /// path (backwards when negative), clamped to one step.
     Arc {
         /// Turning side.
         side: Side,
@@ -56,10 +58,11 @@ pub struct DriveOutcome {
     pub travelled: f64,
 }
 
-/// Applies one motion for one step. Non-finite or negative amounts are
-/// treated as zero, so a bad command cannot teleport the car.
+/// Applies one motion for one step. Non-finite amounts are treated as
+/// zero, so a bad command cannot teleport the car; `travelled` is the path
+/// length, forwards or backwards.
 pub fn drive(pose: &Pose, motion: Motion, limits: DriveLimits) -> DriveOutcome {
-    let clamp = |v: f64, max: f64| if v.is_finite() { v.clamp(0.0, max) } else { 0.0 };
+    let clamp = |v: f64, max: f64| if v.is_finite() { v.clamp(-max, max) } else { 0.0 };
     match motion {
         Motion::Stop => DriveOutcome {
             pose: *pose,
@@ -81,7 +84,7 @@ pub fn drive(pose: &Pose, motion: Motion, limits: DriveLimits) -> DriveOutcome {
             let f = pose.forward();
             DriveOutcome {
                 pose: Pose::new(pose.x + d * f.x, pose.y + d * f.y, pose.theta),
-                travelled: d,
+                travelled: libm::fabs(d),
             }
         }
         Motion::Arc { side, radius, distance } => {
@@ -101,7 +104,7 @@ pub fn drive(pose: &Pose, motion: Motion, limits: DriveLimits) -> DriveOutcome {
             let (s1, c1) = (libm::sin(pose.theta + phi), libm::cos(pose.theta + phi));
             DriveOutcome {
                 pose: Pose::new(pose.x + r * (s1 - s0), pose.y - r * (c1 - c0), pose.theta + phi),
-                travelled: d,
+                travelled: libm::fabs(d),
             }
         }
     }
@@ -168,5 +171,23 @@ mod tests {
             LIMITS,
         );
         assert_eq!(n.pose, Pose::new(3.0, 4.0, 0.0));
+    }
+
+    #[test]
+    fn negative_distance_reverses_along_the_same_circle() {
+        // Backwards 1 on a left circle of 10 about (0, 10): the heading turns
+        // right by 0.1 and the car moves to (−10·sin 0.1, 10·(1 − cos 0.1)).
+        let arc = Motion::Arc {
+            side: Side::Left,
+            radius: 10.0,
+            distance: -3.0,
+        };
+        let q = drive(&Pose::new(0.0, 0.0, 0.0), arc, LIMITS);
+        assert_eq!(q.travelled, 1.0);
+        assert!((q.pose.x + 10.0 * 0.1f64.sin()).abs() < 1e-12);
+        assert!((q.pose.y - 10.0 * (1.0 - 0.1f64.cos())).abs() < 1e-12);
+        assert!((q.pose.theta + 0.1).abs() < 1e-12);
+        let back = drive(&Pose::new(3.0, 4.0, 0.0), Motion::Straight { distance: -0.5 }, LIMITS);
+        assert_eq!((back.pose, back.travelled), (Pose::new(2.5, 4.0, 0.0), 0.5));
     }
 }

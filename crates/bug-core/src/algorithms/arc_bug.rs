@@ -1,7 +1,9 @@
 //! Arc Bug (圆弧 BUG), patent CN 104020674 A, paragraphs \[0123\]–\[0129\]:
 //! the polyline Bug's two modes for a four-wheeled car that cannot turn on
 //! the spot. Every step is a straight step or an arc of radius at least
-//! `min_turn_radius`; boundary following picks its arcs from the tentacles.
+//! `min_turn_radius`, forwards or (in a multi-point turn) backwards, never
+//! a turn on the spot; boundary following picks its arcs from the
+//! tentacles.
 //!
 //! Entry point: [`ArcBug`], a state machine over [`State`] with a pure
 //! `decide` (same perceptions in, same decisions out).
@@ -60,7 +62,8 @@
 //! turns back toward it.
 //!
 //! # Leave condition (脱离条件)
-//! Checked on straight legs and approach-turns with T in the front half:
+//! Checked on straight legs and approach-turns with T in the front half and
+//! outside the turning circle (a direct pursuit arc exists; else no leave):
 //! with the pursuit path P to T (length |P|) and F the sensed free length
 //! along it (only as far as the sensor vouches for, `sensor_range` − L/2):
 //! - **VisBug** (Lumelsky & Skewis, IEEE Trans. SMC 20(5), 1990): F ≥ |P|,
@@ -71,14 +74,41 @@
 //!   `leave_margin` and d(X, T) < d(L′, T) − `leave_margin`: the next hit
 //!   point is closer to T than H, and leave points get closer to T.
 //!
+//! # Reversing: the multi-point turn
+//! A car cannot turn round in a pocket narrower than its U-turn,
+//! 2·√((R_min + W/2)² + (L/2)²) = 147 with the defaults, nor turn away from
+//! a wall nearer than `turn_room`; a real car then backs up. When no avoid
+//! tentacle passes, there is no room ahead, and the freest forward motion
+//! has less than `turn_room` free, the avoid-turn becomes a multi-point
+//! turn (`ArcBug::manoeuvre`): forward on the tightest circle away from the
+//! obstacle side while the body has δ = 2·step + 1 free along it, then
+//! [`State::Reverse`]: backwards on the tightest circle (radius R_min, the
+//! steering toward the obstacle side, so the nose swings away from it)
+//! for at least 4 (`REVERSE_MIN`, or two steps) and at most the car's
+//! length, ending early when an avoid tentacle passes or the way back has
+//! less than δ free; then forward again, legs alternating. When the
+//! guard rejects every forward motion the car also backs up if it can.
+//! A reversing step is an arc step of radius R_min driven backwards, so
+//! the trace keeps |κ| ≤ 1/R_min and never turns on the spot. The sensor
+//! sees only ahead, so the way back is checked against the points sensed
+//! or remembered near the car *and* must lie where the car has looked
+//! (`ArcBug::seen`: on a ray of a kept scan, short of where that ray
+//! stopped, or in its footprint at the start).
+//!
 //! # Termination
 //! Goal within tolerance (the simulation); `unreachable` when, with no
 //! leave point since H, the car comes back within [`ArcBug::return_radius`]
 //! of H after having been twice as far and with its heading turned by at
 //! least a half turn since H, or when its heading has turned by two full
-//! turns since H (it is circling); `stuck` when no motion passes the guard.
-//! A car that cannot reverse is trapped in a pocket narrower than it needs
-//! for a U-turn (2·√((R_min + W/2)² + (L/2)²) = 147 with the defaults).
+//! turns since H (it is circling, e.g. round H's obstacle with T inside).
+//! Both come within a bounded number of steps of a lap. A hit no closer to
+//! T than the H of the circuit last left resumes that circuit (same H and
+//! turning), so leaving and hitting again without progress counts toward
+//! the same lap. `stuck` only when neither a forward motion nor a reversing
+//! step passes the guard, or when the car has backed up 20 car lengths
+//! (`REVERSE_BUDGET`) since the last new H or L: a dead end that backing
+//! up cannot solve (multi-point turns that get it nowhere, e.g. a car
+//! rocking between a forward and a reversing step), in bounded steps.
 //!
 //! # Safety
 //! Planning uses the body grown by [`PLAN_MARGIN`]; every motion is then
@@ -101,10 +131,14 @@
 //! | … or the car is aligned with T and the leave condition holds (go to T) | `approach_turn`: `leave_holds` → [`State::GoToGoal`] |
 //! | ends at T | the simulation's goal check |
 //!
+//! | (silent) no forward way on | `avoid_turn` → `manoeuvre`: multi-point turn with [`State::Reverse`] |
+//!
 //! Our additions where the patent is silent: the approach-turn also ends
 //! after `approach_angle_deg` of turning (as in polyline Bug) or when no
-//! approach tentacle passes (then straight); the obstacle side is fixed
-//! from H to L, so the car keeps the obstacle on one side.
+//! approach tentacle passes (then straight), and it takes no tentacle from
+//! whose end no tentacle is free (it would lead into a pocket); the
+//! obstacle side is fixed from H to L, so the car keeps the obstacle on
+//! one side; reversing as above.
 
 use alloc::vec::Vec;
 use core::f64::consts::PI;
@@ -114,6 +148,7 @@ use crate::antenna::{Antenna, AntennaReading, AntennaShape};
 use crate::collision::Body;
 use crate::drive::{DriveLimits, Motion, drive};
 use crate::geom::{Point, Pose, Side, distance, vector_heading, wrap_angle};
+use crate::maxrange::Scan;
 use crate::params::Params;
 use crate::tentacle::{Tentacle, TentaclePrediction, TentacleSet, free_length_local};
 
@@ -132,6 +167,27 @@ const STRAIGHT_RADIUS: f64 = 1e6;
 const MEMORY_SPACING: f64 = 0.5;
 /// At most this many remembered points.
 const MEMORY_CAP: usize = 4096;
+/// A reversing leg backs at least this far (map units) before a forward
+/// tentacle may end it, so that the legs of a multi-point turn are not
+/// one step each.
+const REVERSE_MIN: f64 = 4.0;
+/// Backing up more than this many car lengths without a new hit point or
+/// a leave point ends the run `stuck`: the multi-point turns are not
+/// getting the car anywhere.
+const REVERSE_BUDGET: f64 = 20.0;
+/// Spacing of the samples on the body outline and along the reversing
+/// path that the reversing checks test (map units).
+const REVERSE_SAMPLE: f64 = 1.0;
+/// A new viewpoint is kept when no kept one is this close (map units) and
+/// within [`VIEWPOINT_TURN`] of its heading.
+const VIEWPOINT_SPACING: f64 = 4.0;
+/// Heading difference (radians) under which viewpoints count as alike.
+const VIEWPOINT_TURN: f64 = 0.5;
+/// At most this many viewpoints.
+const VIEWPOINT_CAP: usize = 512;
+/// A point counts as seen free when this much short of where its rays
+/// stopped (map units).
+const SEEN_MARGIN: f64 = 0.5;
 
 /// What the car is doing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -151,6 +207,15 @@ pub enum State {
     ApproachTurn {
         /// Heading change so far, radians.
         turned: f64,
+    },
+    /// Backing up on the tightest circle steered to `side` (the obstacle
+    /// side), so the nose swings away from the obstacle: the reversing leg
+    /// of a multi-point turn (module documentation).
+    Reverse {
+        /// Distance backed so far.
+        travelled: f64,
+        /// Steering side.
+        side: Side,
     },
 }
 
@@ -192,6 +257,9 @@ struct Sizes {
     straight_distance: f64,
     approach_angle: f64,
     leave_margin: f64,
+    reverse_min: f64,
+    reverse_max: f64,
+    sensor_range: f64,
 }
 
 impl Sizes {
@@ -223,6 +291,9 @@ impl Sizes {
             straight_distance: p.straight_distance,
             approach_angle: p.approach_angle_deg * PI / 180.0,
             leave_margin: p.leave_margin,
+            reverse_min: REVERSE_MIN.max(2.0 * p.step),
+            reverse_max: p.car_length,
+            sensor_range: p.sensor_range,
         }
     }
 }
@@ -236,10 +307,55 @@ pub struct ArcBug {
     circuit: Option<Circuit>,
     /// d(L′, T) of the last leave point (∞ before the first).
     last_leave_distance: f64,
+    /// The circuit left at the last leave point, resumed when the next hit
+    /// point is no closer to T than its H (the leave brought no progress).
+    left: Option<Circuit>,
     /// Sensed points near the car, kept while it is blind to them.
     memory: Vec<Point>,
     last_theta: Option<f64>,
     want_tentacles: bool,
+    /// The start pose: the body's footprint there is known free.
+    start: Option<Pose>,
+    /// Poses the sensor has looked from, a few units apart, kept while
+    /// near the car ([`ArcBug::seen`]).
+    viewpoints: Vec<Viewpoint>,
+    /// Whether the last leg of a multi-point turn was a reversing one (the
+    /// next is then a forward one).
+    reversed: bool,
+    /// Distance backed since the last new hit point or leave point.
+    backed: f64,
+}
+
+/// One scan kept for [`ArcBug::seen`]: where it was taken from and how far
+/// each ray went, so the space each ray crossed is known to be free.
+#[derive(Debug, Clone)]
+struct Viewpoint {
+    pose: Pose,
+    angle_min: f64,
+    angle_increment: f64,
+    ranges: Vec<f32>,
+}
+
+impl Viewpoint {
+    /// Whether the world point `q` lies on a ray of this scan short of
+    /// where the ray stopped (by [`SEEN_MARGIN`]), on both rays around its
+    /// bearing.
+    fn sees(&self, q: Point) -> bool {
+        let d = q - self.pose.position();
+        let r = libm::sqrt(d.x * d.x + d.y * d.y);
+        if self.angle_increment.is_nan() || self.angle_increment <= 0.0 {
+            return false;
+        }
+        let at = (wrap_angle(vector_heading(d) - self.pose.theta) - self.angle_min) / self.angle_increment;
+        if at < 0.0 {
+            return false;
+        }
+        let (i, j) = (libm::floor(at) as usize, libm::ceil(at) as usize);
+        match (self.ranges.get(i), self.ranges.get(j)) {
+            (Some(&a), Some(&b)) => r + SEEN_MARGIN < f64::from(a.min(b)),
+            _ => false,
+        }
+    }
 }
 
 /// What one cycle's perception gives, in the car frame.
@@ -288,9 +404,14 @@ impl ArcBug {
             state: State::GoToGoal,
             circuit: None,
             last_leave_distance: f64::INFINITY,
+            left: None,
             memory: Vec::new(),
             last_theta: None,
             want_tentacles: true,
+            start: None,
+            viewpoints: Vec::new(),
+            reversed: false,
+            backed: 0.0,
         }
     }
 
@@ -395,6 +516,16 @@ impl ArcBug {
             && free_length_local(&v.remembered, t, self.sizes.spacing, need, &self.sizes.plan) >= need
     }
 
+    /// Whether from the end of tentacle `index` there is a way out: an
+    /// approach-turn must not lead into a pocket the car cannot leave.
+    fn end_escapes(&self, v: &View<'_>, index: usize) -> bool {
+        v.set
+            .tentacles
+            .get(index)
+            .and_then(|t| t.samples.last())
+            .is_some_and(|end| self.escape_exists(v, end))
+    }
+
     /// The tightest passable tentacle on `side`.
     fn tightest(&self, v: &View<'_>, side: Side, avoid: bool) -> Option<(usize, f64)> {
         let per_side = v.set.tentacles.len() / 2;
@@ -480,16 +611,29 @@ impl ArcBug {
     }
 
     /// Starts a boundary following at X: hit point H and the obstacle side.
+    /// A hit no closer to T than the H of the circuit last left resumes that
+    /// circuit instead (same H, its turning kept), so leaving and hitting
+    /// again without progress cannot go on for ever.
     fn hit(&mut self, v: &View<'_>, events: &mut Vec<Event>) {
         let x = v.pose.position();
-        self.circuit = Some(Circuit {
-            hit: x,
-            hit_distance: distance(x, v.goal),
-            follow: self.follow_side(v, None),
-            turned: 0.0,
-            went_away: false,
-        });
-        events.push(Event::Hit(x));
+        let d = distance(x, v.goal);
+        let follow = self.follow_side(v, None);
+        match self.left.take() {
+            Some(c) if d >= c.hit_distance - self.sizes.leave_margin => {
+                self.circuit = Some(Circuit { follow, ..c });
+            }
+            _ => {
+                self.circuit = Some(Circuit {
+                    hit: x,
+                    hit_distance: d,
+                    follow,
+                    turned: 0.0,
+                    went_away: false,
+                });
+                self.backed = 0.0;
+                events.push(Event::Hit(x));
+            }
+        }
     }
 
     /// Enters an avoid-turn away from the obstacle now in the way. The side
@@ -523,8 +667,15 @@ impl ArcBug {
             Motion::Arc { side, radius, .. } => Tentacle::pose_at(side, radius, ahead),
             _ => Pose::new(ahead, 0.0, 0.0),
         };
+        !self.escape_exists(v, &at)
+    }
+
+    /// Whether from the car-frame pose `at` some tentacle is free for its
+    /// whole length (as far as the car has sensed).
+    fn escape_exists(&self, v: &View<'_>, at: &Pose) -> bool {
+        let s = &self.sizes;
         let there: Vec<Point> = v.local.iter().map(|&p| at.to_local(p)).collect();
-        !v.set
+        v.set
             .tentacles
             .iter()
             .any(|t| free_length_local(&there, t, s.spacing, s.horizon, &s.plan) >= s.horizon)
@@ -535,17 +686,16 @@ impl ArcBug {
         let Some(c) = self.circuit else {
             return false;
         };
-        let alpha = wrap_angle(vector_heading(v.goal - v.pose.position()) - v.pose.theta);
-        if libm::fabs(alpha) > PI / 2.0 {
-            return false;
-        }
+        let s = &self.sizes;
+        let d = distance(v.pose.position(), v.goal);
         let (motion, path) = self.pursuit(&v.pose, v.goal);
         if !path.is_finite() {
+            // No direct arc (T behind or inside the turning circle): no
+            // leave. Leaving for a manoeuvre toward a T behind sent the car
+            // wandering through clutter; following on brings T ahead.
             return false;
         }
-        let s = &self.sizes;
         let free = self.motion_free(&v.local, motion, path.min(s.sight));
-        let d = distance(v.pose.position(), v.goal);
         let f = free - s.turn_room - s.slack;
         let vis = free >= path;
         let dist =
@@ -559,6 +709,12 @@ impl ArcBug {
     /// contact with a wall, or no way out at the deadline.
     fn blocked(&self, v: &View<'_>, motion: Motion, path: f64) -> bool {
         let s = &self.sizes;
+        if !path.is_finite() {
+            // A manoeuvre, chosen free for the tentacle length: blocked when
+            // there was none, or when Drecs touches a wall.
+            let free = self.motion_free(&v.local, motion, s.horizon);
+            return free < s.horizon || self.contact(v, free, f64::INFINITY);
+        }
         let free = self.motion_free(&v.local, motion, path.min(s.lookahead));
         // A free way to T is never blocked, whatever the antennae touch beyond it.
         free < path && (free < s.turn_room + s.slack || self.contact(v, free, path) || self.doomed(v, motion, free))
@@ -568,37 +724,52 @@ impl ArcBug {
         let x = v.pose.position();
         events.push(Event::Leave(x));
         self.last_leave_distance = distance(x, v.goal);
-        self.circuit = None;
+        self.left = self.circuit.take();
+        self.backed = 0.0;
         Flow::Enter(State::GoToGoal)
     }
 
-    /// The way toward T: [`ArcBug::pursuit`], except that a tightest turn
-    /// toward a T behind the car whose arc is blocked is made the other way
-    /// round if that arc is free (the long way round, as a driver would).
-    fn toward_goal(&self, v: &View<'_>) -> (Motion, f64) {
+    /// The way toward T: [`ArcBug::pursuit`] when it is a direct arc, or
+    /// when its manoeuvre (tightest turn toward T, or straight while T is
+    /// inside the turning circle) is free for the tentacle length.
+    /// Otherwise the car takes, among the tentacles and the straight line
+    /// free for their whole length, the one whose end E leaves the shortest
+    /// car path to T ([`car_path_to_point`]).
+    fn toward_goal(&self, v: &View<'_>) -> (Motion, f64, Option<usize>) {
         let (motion, path) = self.pursuit(&v.pose, v.goal);
         let s = &self.sizes;
-        if let Motion::Arc { side, radius, distance } = motion
-            && !path.is_finite()
-            && self.motion_free(&v.local, motion, s.horizon) < s.horizon
-        {
-            let other = Motion::Arc {
-                side: side.opposite(),
-                radius,
-                distance,
-            };
-            if self.motion_free(&v.local, other, s.horizon) >= s.horizon {
-                return (other, path);
+        if path.is_finite() || self.motion_free(&v.local, motion, s.horizon) >= s.horizon {
+            return (motion, path, None);
+        }
+        let cost = |end: &Pose| {
+            let at = v.pose.to_world(end.position());
+            car_path_to_point(&Pose::new(at.x, at.y, v.pose.theta + end.theta), v.goal, s.r_min)
+        };
+        let straight = Motion::Straight { distance: s.step };
+        let mut best = (self.straight_free(&v.local, s.horizon) >= s.horizon)
+            .then(|| (cost(&Pose::new(s.horizon, 0.0, 0.0)), straight, None));
+        for (i, (pred, t)) in v.predictions.iter().zip(&v.set.tentacles).enumerate() {
+            let Some(end) = t.samples.last() else { continue };
+            let free = pred.free_length >= s.horizon
+                && free_length_local(&v.remembered, t, s.spacing, s.horizon, &s.plan) >= s.horizon;
+            let c = cost(end);
+            if free && best.as_ref().is_none_or(|b| c < b.0) {
+                let arc = Motion::Arc {
+                    side: t.side,
+                    radius: t.radius,
+                    distance: s.step,
+                };
+                best = Some((c, arc, Some(i)));
             }
         }
-        (motion, path)
+        best.map_or((motion, path, None), |(_, m, i)| (m, path, i))
     }
 
     fn go_to_goal(&mut self, v: &View<'_>, events: &mut Vec<Event>) -> Flow {
         let s = &self.sizes;
-        let (motion, path) = self.toward_goal(v);
+        let (motion, path, tentacle) = self.toward_goal(v);
         let free = self.motion_free(&v.local, motion, path.min(s.lookahead));
-        self.want_tentacles = free < path.min(s.lookahead) || v.outer.hit;
+        self.want_tentacles = free < path.min(s.lookahead) || v.outer.hit || !path.is_finite();
         if self.blocked(v, motion, path) {
             self.hit(v, events);
             return Flow::Enter(State::AvoidTurn);
@@ -606,7 +777,7 @@ impl ArcBug {
         Flow::Drive(Choice {
             motion,
             mode: Mode::GoToGoal,
-            tentacle: None,
+            tentacle,
         })
     }
 
@@ -628,8 +799,121 @@ impl ArcBug {
             Some((i, r)) => Flow::Drive(self.arc(away, r, Mode::AvoidTurn, Some(i))),
             // The avoid direction no longer passes: stop turning.
             None if room => Flow::Enter(self.straight_leg(&v.local)),
-            None => Flow::Drive(self.escape(v, Mode::AvoidTurn)),
+            None => self.manoeuvre(v, c.follow),
         }
+    }
+
+    /// No avoid tentacle passes and there is no room ahead: the freest
+    /// motion while it has room to turn (`turn_room`), else a multi-point
+    /// turn — forward on the tightest circle away from the `follow` side
+    /// while the body has `slack` free along it, then back on the tightest
+    /// circle steered toward that side ([`State::Reverse`]), alternating.
+    fn manoeuvre(&mut self, v: &View<'_>, follow: Side) -> Flow {
+        let s = &self.sizes;
+        let (free, escape) = self.escape_free(v, Mode::AvoidTurn);
+        if free >= s.turn_room {
+            return Flow::Drive(escape);
+        }
+        let forward = self.arc(follow.opposite(), s.r_min, Mode::AvoidTurn, None);
+        let ahead = self.motion_free(&v.local, forward.motion, s.horizon);
+        let back = self.reverse_free(v, follow, s.slack);
+        let reverse = Flow::Enter(State::Reverse {
+            travelled: 0.0,
+            side: follow,
+        });
+        match (self.reversed, ahead >= s.slack, back >= s.slack) {
+            (true, true, _) | (false, true, false) => Flow::Drive(forward),
+            (_, _, true) => {
+                self.reversed = false;
+                reverse
+            }
+            _ => Flow::Drive(escape),
+        }
+    }
+
+    /// The reversing leg: back on the tightest circle steered to `side`
+    /// until a forward avoid tentacle passes (after at least `reverse_min`),
+    /// `reverse_max` has been backed, or the way back has less than `slack`.
+    fn reverse(&mut self, v: &View<'_>, travelled: f64, side: Side) -> Flow {
+        self.want_tentacles = true;
+        let s = &self.sizes;
+        let away = self.circuit.map_or(side.opposite(), |c| c.follow.opposite());
+        let done = travelled >= s.reverse_max
+            || (travelled >= s.reverse_min && self.tightest(v, away, true).is_some())
+            || self.reverse_free(v, side, s.slack) < s.slack;
+        if done {
+            self.reversed = true;
+            return Flow::Enter(State::AvoidTurn);
+        }
+        self.state = State::Reverse {
+            travelled: travelled + s.step,
+            side,
+        };
+        Flow::Drive(self.reverse_choice(side))
+    }
+
+    fn reverse_choice(&self, side: Side) -> Choice {
+        Choice {
+            motion: Motion::Arc {
+                side,
+                radius: self.sizes.r_min,
+                distance: -self.sizes.step,
+            },
+            mode: Mode::AvoidTurn,
+            tentacle: None,
+        }
+    }
+
+    /// How far the car can back up on the tightest circle steered to
+    /// `side`, looked at up to `cap`: the planning body, at samples
+    /// [`REVERSE_SAMPLE`] apart, must hold no sensed or remembered point
+    /// and lie where the car has looked ([`ArcBug::seen`]).
+    fn reverse_free(&self, v: &View<'_>, side: Side, cap: f64) -> f64 {
+        let n = libm::ceil(cap / REVERSE_SAMPLE) as usize;
+        let mut free = 0.0;
+        for i in 1..=n {
+            let back = (REVERSE_SAMPLE * i as f64).min(cap);
+            let at = Tentacle::pose_at(side, self.sizes.r_min, -back);
+            let hit = v.local.iter().any(|&p| self.sizes.plan.contains_local(at.to_local(p)));
+            if hit || !self.seen(v, &at) {
+                return free;
+            }
+            free = back;
+        }
+        free
+    }
+
+    /// Whether the planning body at the car-frame pose `at` lies where the
+    /// car has seen free space: every sample of its outline on a ray of a
+    /// kept scan short of where that ray stopped (`Viewpoint::sees`), or
+    /// inside the body's footprint at the start. The sensor is blind behind
+    /// the car, and an obstacle there that it has never seen must not be
+    /// backed into.
+    fn seen(&self, v: &View<'_>, at: &Pose) -> bool {
+        let Some(start) = self.start else {
+            return false;
+        };
+        let s = &self.sizes;
+        let visible = |q: Point| self.viewpoints.iter().any(|vp| vp.sees(q));
+        let (hl, hw) = (s.plan.length / 2.0, s.plan.width / 2.0);
+        let (rl, rw) = (s.real.length / 2.0, s.real.width / 2.0);
+        let world = Pose::new(v.pose.x, v.pose.y, v.pose.theta).to_world(at.position());
+        let pose = Pose::new(world.x, world.y, v.pose.theta + at.theta);
+        let nx = libm::ceil(2.0 * hl / REVERSE_SAMPLE) as usize;
+        let ny = libm::ceil(2.0 * hw / REVERSE_SAMPLE) as usize;
+        let along = (0..=nx).flat_map(|i| {
+            let x = -hl + 2.0 * hl * i as f64 / nx as f64;
+            [Point::new(x, hw), Point::new(x, -hw)]
+        });
+        let across = (0..=ny).flat_map(|j| {
+            let y = -hw + 2.0 * hw * j as f64 / ny as f64;
+            [Point::new(hl, y), Point::new(-hl, y)]
+        });
+        along.chain(across).all(|q| {
+            let w = pose.to_world(q);
+            let p = start.to_local(w);
+            (libm::fabs(p.x) <= rl && libm::fabs(p.y) <= rw) || visible(w)
+        })
     }
 
     fn straight(&mut self, v: &View<'_>, travelled: f64, target: f64, events: &mut Vec<Event>) -> Flow {
@@ -669,7 +953,10 @@ impl ArcBug {
         if turned >= self.sizes.approach_angle {
             return Flow::Enter(self.straight_leg(&v.local));
         }
-        match self.tightest(v, c.follow, false) {
+        match self
+            .tightest(v, c.follow, false)
+            .filter(|&(i, _)| self.end_escapes(v, i))
+        {
             Some((i, r)) => {
                 self.state = State::ApproachTurn {
                     turned: turned + self.sizes.step / r,
@@ -685,6 +972,11 @@ impl ArcBug {
     /// predicted free length. Used when the patent's rule has no passable
     /// choice left.
     fn escape(&self, v: &View<'_>, mode: Mode) -> Choice {
+        self.escape_free(v, mode).1
+    }
+
+    /// [`ArcBug::escape`] with its free length.
+    fn escape_free(&self, v: &View<'_>, mode: Mode) -> (f64, Choice) {
         let mut best = (
             self.straight_free(&v.local, self.sizes.horizon),
             self.straight_choice(mode),
@@ -701,7 +993,7 @@ impl ArcBug {
                 best = (free, self.arc(t.side, t.radius, mode, Some(i)));
             }
         }
-        best.1
+        best
     }
 
     /// Whether the guard body, one step along `motion`, holds no point.
@@ -731,6 +1023,51 @@ impl ArcBug {
             .into_iter()
             .find(|(free, c)| *free >= self.sizes.step && self.guard_passes(&v.local, c.motion))
             .map(|(_, c)| c)
+    }
+
+    /// When no forward motion passes the guard: a reversing leg, if backing
+    /// up passes, steered toward the obstacle side.
+    fn back_out(&mut self, v: &View<'_>) -> Option<Choice> {
+        let side = match self.circuit {
+            Some(c) => c.follow,
+            None => self.follow_side(v, None),
+        };
+        let c = self.reverse_choice(side);
+        let ok =
+            self.reverse_free(v, side, self.sizes.slack) >= self.sizes.slack && self.guard_passes(&v.local, c.motion);
+        ok.then(|| {
+            self.reversed = false;
+            self.state = State::Reverse {
+                travelled: self.sizes.step,
+                side,
+            };
+            c
+        })
+    }
+
+    /// Keeps `scan` as a viewpoint unless one from a like pose is kept;
+    /// drops those too far to see the body near the car.
+    fn look_from(&mut self, scan: &Scan) {
+        let pose = scan.pose;
+        let far = self.sizes.sensor_range + self.sizes.plan.half_diagonal() + self.sizes.slack;
+        self.viewpoints
+            .retain(|vp| distance(vp.pose.position(), pose.position()) <= far);
+        let alike = self.viewpoints.iter().any(|vp| {
+            distance(vp.pose.position(), pose.position()) < VIEWPOINT_SPACING
+                && libm::fabs(wrap_angle(vp.pose.theta - pose.theta)) < VIEWPOINT_TURN
+        });
+        if !alike {
+            self.viewpoints.push(Viewpoint {
+                pose,
+                angle_min: scan.angle_min,
+                angle_increment: scan.angle_increment,
+                ranges: scan.ranges.iter().map(|&r| r as f32).collect(),
+            });
+        }
+        if self.viewpoints.len() > VIEWPOINT_CAP {
+            let excess = self.viewpoints.len() - VIEWPOINT_CAP;
+            self.viewpoints.drain(..excess);
+        }
     }
 
     /// Keeps the sensed points near the car, which it will not see again
@@ -765,6 +1102,33 @@ impl ArcBug {
     }
 }
 
+/// Length of the shortest forward path of curvature at most 1/`radius` from
+/// `pose` to `goal` with any final heading, among the paths that turn on
+/// the tightest circle and then go straight (Dubins' CS paths): for each
+/// side whose circle leaves `goal` outside, the arc to the tangent through
+/// `goal` plus that tangent. Infinite when `goal` lies inside both circles.
+pub fn car_path_to_point(pose: &Pose, goal: Point, radius: f64) -> f64 {
+    let mut best = f64::INFINITY;
+    for side in [Side::Left, Side::Right] {
+        let sign = side.sign();
+        let centre = pose.position() + pose.left() * (sign * radius);
+        let w = goal - centre;
+        let dc = libm::sqrt(w.x * w.x + w.y * w.y);
+        if dc.is_nan() || dc < radius {
+            continue;
+        }
+        let tangent = libm::sqrt(dc * dc - radius * radius);
+        // Angles on the circle, measured at its centre: where the car is,
+        // and where the tangent to T leaves it (CCW for left turns).
+        let start = vector_heading(pose.position() - centre);
+        let leave = vector_heading(w) - sign * libm::atan2(tangent, radius);
+        let turn = libm::fmod(sign * (leave - start), 2.0 * PI);
+        let turn = if turn < 0.0 { turn + 2.0 * PI } else { turn };
+        best = best.min(radius * turn + tangent);
+    }
+    best
+}
+
 impl Algorithm for ArcBug {
     fn name(&self) -> &'static str {
         "arc-bug"
@@ -792,6 +1156,10 @@ impl Algorithm for ArcBug {
 
     fn decide(&mut self, p: &Perception<'_>) -> Decision {
         let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
+        self.start.get_or_insert(p.pose);
+        if let Some(scan) = p.scan {
+            self.look_from(scan);
+        }
         self.remember(&p.pose, points);
         if let Some(outcome) = self.track(&p.pose) {
             return Decision::finish(outcome);
@@ -831,6 +1199,7 @@ impl Algorithm for ArcBug {
                 State::AvoidTurn => self.avoid_turn(&v),
                 State::Straight { travelled, target } => self.straight(&v, travelled, target, &mut events),
                 State::ApproachTurn { turned } => self.approach_turn(&v, turned, &mut events),
+                State::Reverse { travelled, side } => self.reverse(&v, travelled, side),
             };
             match flow {
                 Flow::Drive(c) => {
@@ -842,12 +1211,22 @@ impl Algorithm for ArcBug {
         }
         let mode = match self.state {
             State::GoToGoal => Mode::GoToGoal,
-            State::AvoidTurn => Mode::AvoidTurn,
+            State::AvoidTurn | State::Reverse { .. } => Mode::AvoidTurn,
             State::Straight { .. } => Mode::Straight,
             State::ApproachTurn { .. } => Mode::ApproachTurn,
         };
         let choice = choice.unwrap_or_else(|| self.escape(&v, mode));
-        let mut decision = match self.guarded(&v, choice) {
+        let guarded = self.guarded(&v, choice).or_else(|| self.back_out(&v));
+        if let Some(Choice {
+            motion: Motion::Arc { distance, .. },
+            ..
+        }) = guarded
+            && distance < 0.0
+        {
+            self.backed -= distance;
+        }
+        let mut decision = match guarded {
+            _ if self.backed > REVERSE_BUDGET * self.sizes.real.length => Decision::finish(Outcome::Stuck),
             Some(c) => {
                 let mut d = Decision::new(c.motion, c.mode);
                 d.tentacle = c.tentacle;
