@@ -95,6 +95,12 @@ pub fn run(args: &[String]) -> Result<()> {
     };
     let site_dir = web::out_dir(&site_opts);
     if opts.no_build {
+        if !site_dir.join("index.html").is_file() || !site_dir.join(format!("{}_bg.wasm", web::OUT_NAME)).is_file() {
+            bail!(
+                "--no-build, but {} holds no built site: run `cargo xtask web --release` first",
+                site_dir.display()
+            );
+        }
         println!("e2e: testing the existing site in {}", site_dir.display());
     } else {
         println!("{}", web::describe(&web::build(&site_opts)?));
