@@ -182,21 +182,8 @@ map_tests! {
     "u_trap" => u_trap_step_1, u_trap_patent_step;
     "enclosed_goal" => enclosed_goal_step_1, enclosed_goal_patent_step;
     "narrow_slit" => narrow_slit_step_1, narrow_slit_patent_step;
+    "cluttered" => cluttered_step_1, cluttered_patent_step;
     "default" => default_step_1, default_patent_step;
-}
-
-#[test]
-fn cluttered_step_1() {
-    check_map("cluttered", 1.0);
-}
-
-/// Known failure: at step 0.02 the car works itself into a spot with about
-/// one unit of room ahead and behind and rocks there until the reversing
-/// budget ends the run `stuck` (at step 1.0 it reaches the goal).
-#[test]
-#[ignore = "arc Bug ends stuck on cluttered at step 0.02 (issue 4, open)"]
-fn cluttered_patent_step() {
-    check_map("cluttered", PATENT_STEP);
 }
 
 #[test]

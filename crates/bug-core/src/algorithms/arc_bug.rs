@@ -86,7 +86,10 @@
 //! steering toward the obstacle side, so the nose swings away from it)
 //! for at least 4 (`REVERSE_MIN`, or two steps) and at most the car's
 //! length, ending early when an avoid tentacle passes or the way back has
-//! less than δ free; then forward again, legs alternating. When the
+//! less than δ free; then forward again, legs alternating. A reversing
+//! leg starts only with `REVERSE_MIN` free behind, more than the δ it
+//! needs to go on, so a car at the edge of its room does not rock one step
+//! forward, one step back. When the
 //! guard rejects every forward motion the car also backs up if it can.
 //! A reversing step is an arc step of radius R_min driven backwards, so
 //! the trace keeps |κ| ≤ 1/R_min and never turns on the spot. The sensor
@@ -816,12 +819,12 @@ impl ArcBug {
         }
         let forward = self.arc(follow.opposite(), s.r_min, Mode::AvoidTurn, None);
         let ahead = self.motion_free(&v.local, forward.motion, s.horizon);
-        let back = self.reverse_free(v, follow, s.slack);
+        let back = self.reverse_free(v, follow, s.reverse_min);
         let reverse = Flow::Enter(State::Reverse {
             travelled: 0.0,
             side: follow,
         });
-        match (self.reversed, ahead >= s.slack, back >= s.slack) {
+        match (self.reversed, ahead >= s.slack, back >= s.reverse_min) {
             (true, true, _) | (false, true, false) => Flow::Drive(forward),
             (_, _, true) => {
                 self.reversed = false;
@@ -1026,15 +1029,15 @@ impl ArcBug {
     }
 
     /// When no forward motion passes the guard: a reversing leg, if backing
-    /// up passes, steered toward the obstacle side.
+    /// up passes for `reverse_min`, steered toward the obstacle side.
     fn back_out(&mut self, v: &View<'_>) -> Option<Choice> {
         let side = match self.circuit {
             Some(c) => c.follow,
             None => self.follow_side(v, None),
         };
         let c = self.reverse_choice(side);
-        let ok =
-            self.reverse_free(v, side, self.sizes.slack) >= self.sizes.slack && self.guard_passes(&v.local, c.motion);
+        let room = self.sizes.reverse_min;
+        let ok = self.reverse_free(v, side, room) >= room && self.guard_passes(&v.local, c.motion);
         ok.then(|| {
             self.reversed = false;
             self.state = State::Reverse {
