@@ -88,8 +88,19 @@ fn letter(painter: &Painter, at: Pos2, text: &str, color: Color32, size: f32) {
     );
 }
 
-/// Paints `symbol` centred at `at`, `size` points across (half-size radius).
+/// Paints `symbol` centred at `at`, `size` points across (half-size radius),
+/// with its letter (S, T, H, L) where it has one.
 pub fn paint_symbol(painter: &Painter, symbol: Symbol, at: Pos2, size: f32) {
+    paint_symbol_lettered(painter, symbol, at, size, true);
+}
+
+/// [`paint_symbol`], with the letter only if `lettered`.
+pub fn paint_symbol_lettered(painter: &Painter, symbol: Symbol, at: Pos2, size: f32, lettered: bool) {
+    let label = |text: &str, color: Color32, r: f32| {
+        if lettered {
+            letter(painter, at, text, color, r);
+        }
+    };
     let r = size / 2.0;
     let white = Stroke::new(1.0, Color32::WHITE);
     match symbol {
@@ -101,12 +112,12 @@ pub fn paint_symbol(painter: &Painter, symbol: Symbol, at: Pos2, size: f32) {
         }
         Symbol::Start => {
             painter.circle(at, r, START, white);
-            letter(painter, at, "S", START, r);
+            label("S", START, r);
         }
         Symbol::Goal => {
             painter.circle(at, r, GOAL, white);
             painter.circle_stroke(at, r * 1.7, Stroke::new(1.5, GOAL));
-            letter(painter, at, "T", GOAL, r);
+            label("T", GOAL, r);
         }
         Symbol::Hit => {
             let pts = vec![
@@ -115,12 +126,12 @@ pub fn paint_symbol(painter: &Painter, symbol: Symbol, at: Pos2, size: f32) {
                 at + vec2(-r * 1.1, r * 0.8),
             ];
             painter.add(egui::Shape::convex_polygon(pts, HIT, white));
-            letter(painter, at, "H", HIT, r);
+            label("H", HIT, r);
         }
         Symbol::Leave => {
             let rect = egui::Rect::from_center_size(at, Vec2::splat(r * 1.8));
             painter.rect(rect, 0.0, LEAVE, white, egui::StrokeKind::Middle);
-            letter(painter, at, "L", LEAVE, r);
+            label("L", LEAVE, r);
         }
         Symbol::Collision => {
             let s = Stroke::new(3.0, COLLISION);

@@ -531,18 +531,29 @@ pub fn paint_frame(app: &BugApp, painter: &egui::Painter, t: &ViewTransform, f: 
         painter.add(Shape::line(screen(t, tentacle), Stroke::new(2.5, markers::TENTACLE)));
     }
     paint_body(painter, t, &f.body, f.pose);
-    paint_symbol_at(painter, t, Symbol::Start, f.start.position());
-    paint_symbol_at(painter, t, Symbol::Goal, f.goal);
-    for h in &f.hits {
-        paint_symbol_at(painter, t, Symbol::Hit, *h);
-    }
-    for l in &f.leaves {
-        paint_symbol_at(painter, t, Symbol::Leave, *l);
+    // Every symbol is drawn; a letter only where no earlier letter sits close
+    // by, so hit and leave points a few cells apart (or a hit at S) do not
+    // print their letters over each other.
+    let mut lettered: Vec<Pos2> = Vec::new();
+    let symbols = [(Symbol::Start, f.start.position()), (Symbol::Goal, f.goal)]
+        .into_iter()
+        .chain(f.hits.iter().map(|h| (Symbol::Hit, *h)))
+        .chain(f.leaves.iter().map(|l| (Symbol::Leave, *l)));
+    for (symbol, p) in symbols {
+        let at = t.to_screen(p);
+        let letter = !lettered.iter().any(|q| q.distance(at) < MARKER_LETTER_SPACING);
+        if letter {
+            lettered.push(at);
+        }
+        markers::paint_symbol_lettered(painter, symbol, at, 12.0, letter);
     }
     if let Some(c) = f.collision {
         paint_symbol_at(painter, t, Symbol::Collision, c);
     }
 }
+
+/// Screen distance below which a second marker's letter is left out.
+const MARKER_LETTER_SPACING: f32 = 16.0;
 
 fn paint_symbol_at(painter: &egui::Painter, t: &ViewTransform, s: Symbol, p: Point) {
     markers::paint_symbol(painter, s, t.to_screen(p), 12.0);
