@@ -448,7 +448,7 @@ const LANES: usize = 4;
 
 /// [`cast_ray_marching`] for many rays from one origin, into `out` (cleared
 /// first) in the order of `dirs`. Each ray gives exactly what the single
-/// cast gives; the rays are only interleaved, [`LANES`] at a time, so that
+/// cast gives; the rays are only interleaved, four at a time, so that
 /// the processor overlaps their dependent loads.
 pub fn cast_fan_marching(map: &OccupancyGrid, origin: Point, dirs: &[Vector], max_range: f64, out: &mut Vec<RayHit>) {
     out.clear();
