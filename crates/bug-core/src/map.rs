@@ -64,6 +64,9 @@ pub struct OccupancyGrid {
     /// square: the centre distance to the obstacles grown by one cell in
     /// all eight directions. The ray marcher's safe step.
     square_clearance: Vec<f32>,
+    /// The ray marcher's leap from each cell: its square clearance less a
+    /// hundredth of a cell, or 0 where that is under half a cell.
+    leap: Vec<f32>,
 }
 
 impl OccupancyGrid {
@@ -100,6 +103,7 @@ impl OccupancyGrid {
             occupied,
             distance: Vec::new(),
             square_clearance: Vec::new(),
+            leap: Vec::new(),
         };
         grid.recompute_distance();
         Ok(grid)
@@ -225,6 +229,14 @@ impl OccupancyGrid {
         &self.square_clearance
     }
 
+    /// How far a ray may leap from anywhere in each cell, row-major: the
+    /// square clearance less a hundredth of a cell (far more than a landing
+    /// point's rounding error), or 0 where that is under half a cell and a
+    /// cell step is the better move.
+    pub fn leaps(&self) -> &[f32] {
+        &self.leap
+    }
+
     /// Distance in world units from the centre of the cell holding `p` to the
     /// nearest obstacle cell centre; 0 outside the map or on an obstacle.
     pub fn clearance_at(&self, p: Point) -> f64 {
@@ -263,6 +275,11 @@ impl OccupancyGrid {
         self.distance = euclidean_distance_transform(self.width, self.height, &self.occupied);
         let grown = grow_by_one_cell(self.width, self.height, &self.occupied);
         self.square_clearance = euclidean_distance_transform(self.width, self.height, &grown);
+        self.leap = self
+            .square_clearance
+            .iter()
+            .map(|&c| if c - 0.01 >= 0.5 { c - 0.01 } else { 0.0 })
+            .collect();
     }
 }
 
@@ -515,6 +532,13 @@ mod tests {
                     (f64::from(g.square_clearances()[i]) - best).abs() < 1e-5,
                     "({col},{row})"
                 );
+                // The leap: a hundredth short of the clearance, none under ½.
+                let leap = f64::from(g.leaps()[i]);
+                if best - 0.01 >= 0.5 {
+                    assert!((leap - (best - 0.01)).abs() < 1e-5, "({col},{row}) leap {leap}");
+                } else {
+                    assert_eq!(leap, 0.0, "({col},{row})");
+                }
             }
         }
     }

@@ -163,6 +163,9 @@ impl RangeNoise {
 struct GridRay {
     u0: f64,
     v0: f64,
+    /// u0 − ½ and v0 − ½: where [`round_down`] wants the origin.
+    u0_half: f64,
+    v0_half: f64,
     dx: f64,
     dy: f64,
     inv_dx: f64,
@@ -177,6 +180,8 @@ impl GridRay {
         Self {
             u0: (origin.x - map.origin().x) / s,
             v0: (origin.y - map.origin().y) / s,
+            u0_half: (origin.x - map.origin().x) / s - 0.5,
+            v0_half: (origin.y - map.origin().y) / s - 0.5,
             dx: dir.x,
             dy: dir.y,
             inv_dx: inv(dir.x),
@@ -213,7 +218,7 @@ struct GridView<'a> {
     /// Index of the first cell of the bottom row, (h − 1)·w.
     top: i64,
     cells: &'a [bool],
-    clear: &'a [f32],
+    leap: &'a [f32],
 }
 
 impl<'a> GridView<'a> {
@@ -223,7 +228,7 @@ impl<'a> GridView<'a> {
             h: i64::from(map.height()),
             top: (i64::from(map.height()) - 1) * i64::from(map.width()),
             cells: map.cells(),
-            clear: map.square_clearances(),
+            leap: map.leaps(),
         }
     }
 }
@@ -304,8 +309,8 @@ impl Walker {
     /// the grid (the border ring counts as obstacle in the clearance).
     #[inline(always)]
     fn locate(&mut self, g: &GridView<'_>) {
-        self.col = floor_inside(self.ray.u0 + self.t_here * self.ray.dx);
-        self.j = floor_inside(self.ray.v0 + self.t_here * self.ray.dy);
+        self.col = round_down(self.ray.u0_half + self.t_here * self.ray.dx);
+        self.j = round_down(self.ray.v0_half + self.t_here * self.ray.dy);
         self.idx = (g.top - self.j * g.w + self.col) as usize;
         self.tx = f64::NAN;
     }
@@ -337,13 +342,12 @@ impl Walker {
     fn advance(&mut self, g: &GridView<'_>, jumps: bool) -> Advance {
         if jumps {
             // Every point of this cell is at least the square clearance from
-            // every obstacle square: a leap that long, less a hundredth of a
-            // cell (far more than the landing point's rounding error), is
-            // free. Square clearances are 0, 1, √2, …: a leap of 0.99 still
-            // beats a cell step.
-            let r = f64::from(g.clear[self.idx]) - 0.01;
-            if r >= 0.5 {
-                self.t_here += r;
+            // every obstacle square: the map's leap (that, less a hundredth
+            // of a cell) is free. Square clearances are 0, 1, √2, …: a leap
+            // of 0.99 still beats a cell step.
+            let leap = g.leap[self.idx];
+            if leap > 0.0 {
+                self.t_here += f64::from(leap);
                 if self.t_here > self.ray.t_max {
                     return Advance::Miss;
                 }
@@ -390,16 +394,18 @@ fn ended(map: &OccupancyGrid, a: &Advance, max_range: f64) -> Option<RayHit> {
     }
 }
 
-/// ⌊x⌋ for 0 ≤ x < 2⁵¹ by the round-to-nearest trick (adding 1.5·2⁵² puts
-/// the integer part in the mantissa's low bits), four instructions instead
-/// of a saturating conversion. On an exact integer it may give x − 1: the
-/// landing point then lies on the shared side of two cells, inside both, so
-/// either cell's clearance bounds it, and the cell walk resumes from the
-/// cell behind (never moving the walk's parameter back).
+/// x rounded to the nearest integer (ties to even) for |x| < 2⁵¹, by adding
+/// 1.5·2⁵², which puts the integer in the mantissa's low bits: two
+/// instructions instead of a saturating conversion. Given x − ½ it is
+/// ⌊x⌋, except on an exact integer (and within rounding of one), where it
+/// may give the cell on the other side. The landing point then lies within
+/// 10⁻¹² of both cells, far inside the leap's 0.01 margin, so either cell's
+/// clearance bounds it; the walk resumes from that cell (never moving its
+/// parameter back) and visits the same cells as the exact walk from there.
 #[inline(always)]
-fn floor_inside(x: f64) -> i64 {
+fn round_down(x: f64) -> i64 {
     const MAGIC: f64 = 6_755_399_441_055_744.0;
-    ((x - 0.5) + MAGIC).to_bits() as i64 - MAGIC.to_bits() as i64
+    (x + MAGIC).to_bits() as i64 - MAGIC.to_bits() as i64
 }
 
 /// ⌊x⌋ as an integer, exact for every finite x in i64 range (and much
@@ -465,10 +471,10 @@ pub fn cast_fan_marching(map: &OccupancyGrid, origin: Point, dirs: &[Vector], ma
     let g = GridView::new(map);
     // The first leap is the same for every ray: taken once here (0 + r is
     // r, so the bits match a single cast's).
-    let r0 = f64::from(g.clear[base.idx]) - 0.01;
+    let r0 = f64::from(g.leap[base.idx]);
     let launch = |k: usize| {
         let mut w = base.toward(dirs[k]);
-        if r0 >= 0.5 && r0 <= w.ray.t_max {
+        if r0 > 0.0 && r0 <= w.ray.t_max {
             w.t_here = r0;
             w.locate(&g);
         }
