@@ -1,7 +1,9 @@
 //! Shared fixtures for bugsim's workspace scenario tests: the shipped maps,
-//! the standard scenarios on them, and an independent overlap checker.
+//! the standard scenarios on them, traced runs, the random maps, and an
+//! independent overlap checker.
 
 pub mod checker;
+pub mod random;
 
 use std::path::{Path, PathBuf};
 
@@ -65,4 +67,27 @@ pub fn standard_scenario(name: &str, algorithm: AlgorithmKind, step: f64) -> Sce
         ..Params::default()
     };
     Scenario::new(load_map(name), start, goal, params, algorithm)
+}
+
+/// A finished run: its report, its trace and the scenario it ran.
+#[derive(Debug, Clone)]
+pub struct Run {
+    /// The run's report.
+    pub report: Report,
+    /// Every step's pose and mode.
+    pub trace: Trace,
+    /// The scenario as given.
+    pub scenario: Scenario,
+}
+
+/// Runs `scenario` to its end, tracing every step.
+pub fn run(scenario: Scenario) -> Run {
+    let mut sim = Simulation::new(scenario.clone()).expect("valid scenario").with_trace();
+    let report = sim.run();
+    let trace = sim.trace().cloned().expect("traced");
+    Run {
+        report,
+        trace,
+        scenario,
+    }
 }

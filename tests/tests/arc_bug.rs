@@ -25,7 +25,8 @@ use bug_core::geom::wrap_angle;
 use bug_core::prelude::*;
 use bug_core::tentacle::{TentacleSet, predict};
 use bug_tests::checker::assert_no_overlap;
-use bug_tests::{TEST_MAPS, standard_scenario, standard_start_goal};
+use bug_tests::random::random_scenario;
+use bug_tests::{Run, TEST_MAPS, run, standard_scenario, standard_start_goal};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
@@ -36,23 +37,6 @@ const PATENT_STEP: f64 = 0.02;
 /// 2r·sin(|Δθ|/2), so κ = 2·sin(|Δθ|/2)/chord is its curvature exactly; the
 /// tolerance only covers floating-point rounding.
 const CURVATURE_TOLERANCE: f64 = 1e-9;
-
-struct Run {
-    report: Report,
-    trace: Trace,
-    scenario: Scenario,
-}
-
-fn run(scenario: Scenario) -> Run {
-    let mut sim = Simulation::new(scenario.clone()).expect("valid scenario").with_trace();
-    let report = sim.run();
-    let trace = sim.trace().cloned().expect("traced");
-    Run {
-        report,
-        trace,
-        scenario,
-    }
-}
 
 fn run_map(name: &str, step: f64) -> Run {
     run(standard_scenario(name, AlgorithmKind::ArcBug, step))
@@ -405,52 +389,6 @@ fn a_larger_turning_radius_turns_wider_around_the_same_box() {
     }
 }
 
-/// A rectangle [x0, x1) × [y0, y1) in world units.
-type Rect = (f64, f64, f64, f64);
-
-fn rect_distance(p: Point, r: &Rect) -> f64 {
-    let dx = (r.0 - p.x).max(0.0).max(p.x - r.1);
-    let dy = (r.2 - p.y).max(0.0).max(p.y - r.3);
-    (dx * dx + dy * dy).sqrt()
-}
-
-/// polyline Bug's random maps (tests/tests/polyline_bug.rs), the same
-/// strategy and seed, so both algorithms meet the same 500 maps: 320 × 240,
-/// 3–8 rectangles 6–75 on a side, start (any heading) and goal 30 clear of
-/// every rectangle and of the border.
-fn random_scenario() -> impl Strategy<Value = Scenario> {
-    let (w, h, c): (f64, f64, f64) = (320.0, 240.0, 30.0);
-    let rect = (0.0..w, 0.0..h, 6.0..76.0f64, 6.0..76.0f64).prop_map(|(x, y, rw, rh)| {
-        let (x, y) = (x.floor(), y.floor());
-        (x, x + rw.floor(), y, y + rh.floor())
-    });
-    (
-        prop::collection::vec(rect, 3..=8),
-        (c..w - c, c..h - c, -180.0..180.0f64),
-        (80.0..250.0f64, -180.0..180.0f64),
-    )
-        .prop_map(move |(mut rects, (sx, sy, deg), (dist, bearing))| {
-            let start = Pose::new(sx, sy, deg.to_radians());
-            let goal = Point::new(
-                (sx + dist * bearing.to_radians().cos()).clamp(c, w - c),
-                (sy + dist * bearing.to_radians().sin()).clamp(c, h - c),
-            );
-            rects.retain(|r| rect_distance(start.position(), r) >= c && rect_distance(goal, r) >= c);
-            let mut map = OccupancyGrid::new(320, 240, 1.0, Vector::zeros()).expect("map");
-            map.edit(|e| {
-                for r in &rects {
-                    e.fill_rect(r.0 as i64, 240 - r.3 as i64, r.1 as i64 - 1, 239 - r.2 as i64, true);
-                }
-            });
-            let params = Params {
-                step: 1.0,
-                max_steps: 200_000,
-                ..Params::default()
-            };
-            Scenario::new(map, start, goal, params, AlgorithmKind::ArcBug)
-        })
-}
-
 /// Medians of path length and wall time of one algorithm's runs.
 #[derive(Default)]
 struct Runs {
@@ -495,7 +433,7 @@ fn random_rectangle_maps_end_well_and_never_collide() {
     let mut runner = TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha));
     let outcomes = RefCell::new(BTreeMap::<(&'static str, &'static str), u32>::new());
     let (arc_runs, polyline_runs) = (RefCell::new(Runs::default()), RefCell::new(Runs::default()));
-    let result = runner.run(&random_scenario(), |scenario| {
+    let result = runner.run(&random_scenario(AlgorithmKind::ArcBug), |scenario| {
         let arc = timed(scenario.clone(), &arc_runs);
         let o = arc.report.outcome;
         prop_assert!(

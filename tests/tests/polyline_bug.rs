@@ -15,29 +15,13 @@ use core::cell::RefCell;
 
 use bug_core::prelude::*;
 use bug_tests::checker::assert_no_overlap;
-use bug_tests::{TEST_MAPS, standard_scenario, standard_start_goal};
+use bug_tests::random::random_scenario;
+use bug_tests::{Run, TEST_MAPS, run, standard_scenario, standard_start_goal};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
 /// The patent's step (distance per sensor reading).
 const PATENT_STEP: f64 = 0.02;
-
-struct Run {
-    report: Report,
-    trace: Trace,
-    scenario: Scenario,
-}
-
-fn run(scenario: Scenario) -> Run {
-    let mut sim = Simulation::new(scenario.clone()).expect("valid scenario").with_trace();
-    let report = sim.run();
-    let trace = sim.trace().cloned().expect("traced");
-    Run {
-        report,
-        trace,
-        scenario,
-    }
-}
 
 fn run_map(name: &str, step: f64) -> Run {
     run(standard_scenario(name, AlgorithmKind::PolylineBug, step))
@@ -197,64 +181,6 @@ fn same_scenario_gives_the_same_run() {
     assert_eq!(a.trace, b.trace);
 }
 
-/// A rectangle [x0, x1) × [y0, y1) in world units.
-type Rect = (f64, f64, f64, f64);
-
-fn rect_distance(p: Point, r: &Rect) -> f64 {
-    let dx = (r.0 - p.x).max(0.0).max(p.x - r.1);
-    let dy = (r.2 - p.y).max(0.0).max(p.y - r.3);
-    (dx * dx + dy * dy).sqrt()
-}
-
-const RANDOM_W: u32 = 320;
-const RANDOM_H: u32 = 240;
-/// Start and goal keep this clear of every rectangle and the border, so
-/// the car can turn at the start and stop at the goal.
-const RANDOM_CLEAR: f64 = 30.0;
-
-/// A random map of up to eight rectangles, with a free start (any heading)
-/// and a free goal; rectangles too near either are dropped.
-fn random_scenario() -> impl Strategy<Value = Scenario> {
-    let (w, h, c) = (f64::from(RANDOM_W), f64::from(RANDOM_H), RANDOM_CLEAR);
-    let rect = (0.0..w, 0.0..h, 6.0..76.0f64, 6.0..76.0f64).prop_map(|(x, y, rw, rh)| {
-        let (x, y) = (x.floor(), y.floor());
-        (x, x + rw.floor(), y, y + rh.floor())
-    });
-    (
-        prop::collection::vec(rect, 3..=8),
-        (c..w - c, c..h - c, -180.0..180.0f64),
-        (80.0..250.0f64, -180.0..180.0f64),
-    )
-        .prop_map(move |(mut rects, (sx, sy, deg), (dist, bearing))| {
-            let start = Pose::new(sx, sy, deg.to_radians());
-            let goal = Point::new(
-                (sx + dist * bearing.to_radians().cos()).clamp(c, w - c),
-                (sy + dist * bearing.to_radians().sin()).clamp(c, h - c),
-            );
-            rects.retain(|r| rect_distance(start.position(), r) >= c && rect_distance(goal, r) >= c);
-            let mut map = OccupancyGrid::new(RANDOM_W, RANDOM_H, 1.0, Vector::zeros()).expect("map");
-            let rows = i64::from(RANDOM_H);
-            map.edit(|e| {
-                for r in &rects {
-                    // World y up, image rows down.
-                    e.fill_rect(
-                        r.0 as i64,
-                        rows - r.3 as i64,
-                        r.1 as i64 - 1,
-                        rows - 1 - r.2 as i64,
-                        true,
-                    );
-                }
-            });
-            let params = Params {
-                step: 1.0,
-                max_steps: 200_000,
-                ..Params::default()
-            };
-            Scenario::new(map, start, goal, params, AlgorithmKind::PolylineBug)
-        })
-}
-
 /// 500 random maps: every run ends in `goal`, `unreachable` or `stuck`
 /// within the step limit, never in a collision, and no traced pose
 /// overlaps an obstacle. The share reaching the goal is printed (run with
@@ -268,7 +194,7 @@ fn random_rectangle_maps_end_well_and_never_collide() {
     };
     let mut runner = TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha));
     let outcomes = RefCell::new(BTreeMap::<&'static str, u32>::new());
-    let result = runner.run(&random_scenario(), |scenario| {
+    let result = runner.run(&random_scenario(AlgorithmKind::PolylineBug), |scenario| {
         let r = run(scenario);
         let o = r.report.outcome;
         *outcomes.borrow_mut().entry(o.name()).or_default() += 1;
