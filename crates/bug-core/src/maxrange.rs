@@ -290,6 +290,16 @@ impl Walker {
         })
     }
 
+    /// Walks to the end: the obstacle cell met, or a miss at the range.
+    #[inline]
+    fn finish(&mut self, map: &OccupancyGrid, g: &GridView<'_>, jumps: bool, max_range: f64) -> RayHit {
+        loop {
+            if let Some(h) = ended(map, &self.advance(g, jumps), max_range) {
+                return h;
+            }
+        }
+    }
+
     /// A fresh walker from the same origin cell in direction `dir`.
     fn toward(&self, dir: Vector) -> Self {
         let ray = GridRay::toward(&self.ray, dir);
@@ -428,12 +438,7 @@ fn cast(map: &OccupancyGrid, origin: Point, dir: Vector, max_range: f64, jumps: 
         Ok(w) => w,
         Err((col, row)) => return hit(map, col, row, 0.0),
     };
-    let g = GridView::new(map);
-    loop {
-        if let Some(h) = ended(map, &walker.advance(&g, jumps), max_range) {
-            return h;
-        }
-    }
+    walker.finish(map, &GridView::new(map), jumps, max_range)
 }
 
 /// Exact cell-by-cell ray cast: distance to the first obstacle cell (the map
@@ -482,12 +487,7 @@ pub fn cast_fan_marching(map: &OccupancyGrid, origin: Point, dirs: &[Vector], ma
     };
     if dirs.len() < LANES {
         for (k, h) in out.iter_mut().enumerate() {
-            let mut w = launch(k);
-            *h = loop {
-                if let Some(h) = ended(map, &w.advance(&g, true), max_range) {
-                    break h;
-                }
-            };
+            *h = launch(k).finish(map, &g, true, max_range);
         }
         return;
     }
@@ -511,11 +511,7 @@ pub fn cast_fan_marching(map: &OccupancyGrid, origin: Point, dirs: &[Vector], ma
     // Drain the last rays.
     for (id, lane) in ids.iter().zip(&mut lanes) {
         if *id != usize::MAX {
-            out[*id] = loop {
-                if let Some(h) = ended(map, &lane.advance(&g, true), max_range) {
-                    break h;
-                }
-            };
+            out[*id] = lane.finish(map, &g, true, max_range);
         }
     }
 }
