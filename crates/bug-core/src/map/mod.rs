@@ -1,0 +1,275 @@
+//! The environment map: an occupancy grid and its distance field.
+//!
+//! Entry points: [`OccupancyGrid`] (the patent's 400 × 640 map matrix),
+//! edited in batches through [`OccupancyGrid::edit`] and a [`GridEdit`];
+//! its distance field ([`OccupancyGrid::distance_cells`],
+//! [`OccupancyGrid::clearance_at`]), an exact Euclidean distance transform
+//! recomputed after every edit so ray marching and clearance queries are
+//! never stale; and [`MapError`].
+//!
+//! World frame: X to the right, Y up; `origin` is the world position of the
+//! map's bottom-left corner. Image row 0 is the top, so the centre of cell
+//! (col, row) is (origin.x + (col + ½)·s, origin.y + (height − row − ½)·s).
+//! Everything outside the grid counts as obstacle (the map border).
+
+mod distance;
+mod edit;
+
+pub use edit::GridEdit;
+
+use alloc::vec;
+use alloc::vec::Vec;
+
+use crate::geom::{Point, Vector};
+
+/// Errors building or editing a map.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MapError {
+    /// Width or height is zero or the cell count overflows.
+    #[error("map size {width} x {height} is invalid (both must be at least 1)")]
+    BadSize {
+        /// Requested width in cells.
+        width: u32,
+        /// Requested height in cells.
+        height: u32,
+    },
+    /// The cell size is not a positive finite number.
+    #[error("cell size {0} is invalid (must be positive and finite)")]
+    BadCellSize(f64),
+    /// The cell vector does not hold width × height cells.
+    #[error("map data holds {got} cells, expected {expected}")]
+    BadData {
+        /// Cells given.
+        got: usize,
+        /// Cells expected.
+        expected: usize,
+    },
+    /// A text fixture has rows of different lengths.
+    #[error("text map row {row} has {got} characters, expected {expected}")]
+    RaggedText {
+        /// Row index (0 = top).
+        row: usize,
+        /// Its length.
+        got: usize,
+        /// Length of the first row.
+        expected: usize,
+    },
+}
+
+/// An occupancy grid with a distance field (the patent's global map array).
+///
+/// ```
+/// use bug_core::map::OccupancyGrid;
+/// use bug_core::geom::Point;
+///
+/// // A 6 × 3 room, one obstacle cell drawn as text (row 0 at the top).
+/// let mut map = OccupancyGrid::from_text(&["......", "...#..", "......"]).unwrap();
+/// assert!(map.is_occupied(3, 1));
+/// assert!(map.is_occupied(-1, 0), "outside the grid is the border wall");
+/// // Cell (0, 1) is 1 cell from the border, 3 from the obstacle.
+/// assert_eq!(map.clearance_at(map.cell_center(0, 1)), 1.0);
+/// // Edits come in batches; the distance field follows.
+/// map.edit(|e| e.fill_rect(0, 0, 5, 0, true));
+/// assert!(map.is_occupied_at(Point::new(0.5, 2.5)));
+/// assert_eq!(map.free_share(), 11.0 / 18.0);
+/// ```
+#[derive(Debug, Clone, PartialEq)]
+pub struct OccupancyGrid {
+    width: u32,
+    height: u32,
+    cell_size: f64,
+    origin: Vector,
+    occupied: Vec<bool>,
+    /// Euclidean distance, in cells, from each cell centre to the nearest
+    /// obstacle cell centre (the border ring included).
+    distance: Vec<f32>,
+    /// The ray marcher's leap from each cell: its square clearance less a
+    /// hundredth of a cell, or 0 where that is under half a cell.
+    leap: Vec<f32>,
+}
+
+impl OccupancyGrid {
+    /// A free map of `width` × `height` cells of side `cell_size`, its
+    /// bottom-left corner at `origin`.
+    pub fn new(width: u32, height: u32, cell_size: f64, origin: Vector) -> Result<Self, MapError> {
+        let n = cell_count(width, height)?;
+        Self::from_cells(width, height, cell_size, origin, vec![false; n])
+    }
+
+    /// A map from row-major cells (row 0 at the top), `true` = obstacle.
+    pub fn from_cells(
+        width: u32,
+        height: u32,
+        cell_size: f64,
+        origin: Vector,
+        occupied: Vec<bool>,
+    ) -> Result<Self, MapError> {
+        let n = cell_count(width, height)?;
+        if !(cell_size.is_finite() && cell_size > 0.0) {
+            return Err(MapError::BadCellSize(cell_size));
+        }
+        if occupied.len() != n {
+            return Err(MapError::BadData {
+                got: occupied.len(),
+                expected: n,
+            });
+        }
+        let mut grid = Self {
+            width,
+            height,
+            cell_size,
+            origin,
+            occupied,
+            distance: Vec::new(),
+            leap: Vec::new(),
+        };
+        grid.recompute_distance();
+        Ok(grid)
+    }
+
+    /// A map from text rows, top row first: `#` is an obstacle, anything else
+    /// free. Cell size 1, origin (0, 0). Handy for fixtures a reader can see.
+    pub fn from_text(rows: &[&str]) -> Result<Self, MapError> {
+        let height = rows.len();
+        let width = rows.first().map_or(0, |r| r.chars().count());
+        let mut cells = Vec::with_capacity(width * height);
+        for (row, text) in rows.iter().enumerate() {
+            let got = text.chars().count();
+            if got != width {
+                return Err(MapError::RaggedText {
+                    row,
+                    got,
+                    expected: width,
+                });
+            }
+            cells.extend(text.chars().map(|c| c == '#'));
+        }
+        let (w, h) = (u32::try_from(width).unwrap_or(0), u32::try_from(height).unwrap_or(0));
+        Self::from_cells(w, h, 1.0, Vector::zeros(), cells)
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in cells.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// Side of one cell in world units.
+    pub fn cell_size(&self) -> f64 {
+        self.cell_size
+    }
+
+    /// World position of the bottom-left corner.
+    pub fn origin(&self) -> Vector {
+        self.origin
+    }
+
+    /// World width of the map.
+    pub fn world_width(&self) -> f64 {
+        f64::from(self.width) * self.cell_size
+    }
+
+    /// World height of the map.
+    pub fn world_height(&self) -> f64 {
+        f64::from(self.height) * self.cell_size
+    }
+
+    /// Row-major cells, row 0 at the top; `true` = obstacle.
+    pub fn cells(&self) -> &[bool] {
+        &self.occupied
+    }
+
+    /// Whether cell (col, row) is an obstacle; outside the grid is obstacle.
+    pub fn is_occupied(&self, col: i64, row: i64) -> bool {
+        match self.index(col, row) {
+            Some(i) => self.occupied[i],
+            None => true,
+        }
+    }
+
+    /// Whether the cell containing a world point is an obstacle.
+    pub fn is_occupied_at(&self, p: Point) -> bool {
+        let (c, r) = self.cell_of(p);
+        self.is_occupied(c, r)
+    }
+
+    /// Row-major index of (col, row), or `None` outside the grid.
+    pub fn index(&self, col: i64, row: i64) -> Option<usize> {
+        if col < 0 || row < 0 || col >= i64::from(self.width) || row >= i64::from(self.height) {
+            return None;
+        }
+        usize::try_from(row * i64::from(self.width) + col).ok()
+    }
+
+    /// The (col, row) of the cell containing a world point (may lie outside).
+    pub fn cell_of(&self, p: Point) -> (i64, i64) {
+        let u = (p.x - self.origin.x) / self.cell_size;
+        let v = (p.y - self.origin.y) / self.cell_size;
+        let col = libm::floor(u) as i64;
+        let row_from_bottom = libm::floor(v) as i64;
+        (col, i64::from(self.height) - 1 - row_from_bottom)
+    }
+
+    /// World centre of cell (col, row).
+    pub fn cell_center(&self, col: i64, row: i64) -> Point {
+        Point::new(
+            self.origin.x + (col as f64 + 0.5) * self.cell_size,
+            self.origin.y + ((i64::from(self.height) - row) as f64 - 0.5) * self.cell_size,
+        )
+    }
+
+    /// Whether a world point lies inside the map rectangle.
+    pub fn contains(&self, p: Point) -> bool {
+        let (c, r) = self.cell_of(p);
+        self.index(c, r).is_some()
+    }
+
+    /// Share of cells that are free, in [0, 1].
+    pub fn free_share(&self) -> f64 {
+        let free = self.occupied.iter().filter(|&&o| !o).count();
+        free as f64 / self.occupied.len() as f64
+    }
+}
+
+fn cell_count(width: u32, height: u32) -> Result<usize, MapError> {
+    let bad = MapError::BadSize { width, height };
+    if width == 0 || height == 0 {
+        return Err(bad);
+    }
+    (width as usize).checked_mul(height as usize).ok_or(bad)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_puts_row_zero_at_the_top() {
+        let g = OccupancyGrid::new(4, 3, 1.0, Vector::zeros()).expect("map");
+        let top_left = g.cell_center(0, 0);
+        assert_eq!((top_left.x, top_left.y), (0.5, 2.5));
+        assert_eq!(g.cell_of(Point::new(0.5, 2.5)), (0, 0));
+        assert_eq!(g.cell_of(Point::new(3.9, 0.1)), (3, 2));
+        assert!(g.is_occupied(-1, 0) && g.is_occupied(0, 3), "border is obstacle");
+    }
+
+    #[test]
+    fn bad_sizes_are_rejected() {
+        assert!(matches!(
+            OccupancyGrid::new(0, 3, 1.0, Vector::zeros()),
+            Err(MapError::BadSize { .. })
+        ));
+        assert!(matches!(
+            OccupancyGrid::new(3, 3, f64::NAN, Vector::zeros()),
+            Err(MapError::BadCellSize(_))
+        ));
+        assert!(matches!(
+            OccupancyGrid::from_text(&["..", "."]),
+            Err(MapError::RaggedText { row: 1, .. })
+        ));
+    }
+}
