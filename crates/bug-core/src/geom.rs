@@ -107,6 +107,13 @@ impl Pose {
     }
 }
 
+/// The origin, heading along +X (an empty [`Scan`](crate::maxrange::Scan)'s pose).
+impl Default for Pose {
+    fn default() -> Self {
+        Pose::new(0.0, 0.0, 0.0)
+    }
+}
+
 /// The patent's transform of scan points from a sensor frame A into the world
 /// frame W (claim 3): p_W = k·R(θ)·p_A + t_A.
 #[derive(Debug, Clone, Copy, PartialEq)]
