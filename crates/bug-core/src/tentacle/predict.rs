@@ -1,13 +1,8 @@
-//! Turn-path prediction block (转弯路径预测): tentacles, the candidate arcs a
-//! car-like vehicle may drive, and what happens along each.
+//! What driving along a tentacle would bring: the free length before the
+//! body meets a sensed point, and the arc length until the antenna clears.
 //!
-//! Entry points: [`TentacleSet`], [`predict`], [`predict_local`],
-//! [`TentaclePrediction`].
-//! After von Hundelshausen et al., "Driving with tentacles" (J. Field
-//! Robotics 25(9), 2008): each tentacle is a circular arc from the reference
-//! point, stored as sample poses. Radii are r_k = R_min·ρ^k, k = 0 … n−1, on
-//! each side (left and right symmetric), so a larger ρ spreads the radii out
-//! and pulls the outer tentacles toward straight ahead.
+//! Entry points: [`predict`], [`predict_local`], [`free_length_local`] and
+//! the [`TentaclePrediction`] they give.
 //!
 //! Speed: a point can only enter the body (or antenna) along an arc of
 //! radius r at those sample angles where its distance to the circle's
@@ -20,101 +15,10 @@
 use alloc::vec::Vec;
 use core::f64::consts::{PI, TAU};
 
+use super::{Tentacle, TentacleSet};
 use crate::antenna::AntennaShape;
 use crate::collision::Body;
-use crate::geom::{Point, Pose, Side};
-use crate::params::Params;
-
-/// One candidate turning path, in the car frame.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Tentacle {
-    /// Turning side.
-    pub side: Side,
-    /// Circle radius.
-    pub radius: f64,
-    /// Poses along the arc in the car frame at arc lengths `spacing`,
-    /// 2·`spacing`, … up to the tentacle length.
-    pub samples: Vec<Pose>,
-}
-
-impl Tentacle {
-    /// Car-frame pose after an arc length `s` along this tentacle.
-    pub fn pose_at(side: Side, radius: f64, s: f64) -> Pose {
-        let r = side.sign() * radius;
-        let phi = s / r;
-        Pose::new(r * libm::sin(phi), r * (1.0 - libm::cos(phi)), phi)
-    }
-
-    /// A tentacle of `radius` turning to `side`, sampled every `spacing` of
-    /// arc length up to `length` (no samples when `spacing` is not positive).
-    pub fn new(side: Side, radius: f64, length: f64, spacing: f64) -> Self {
-        let samples = (1..=sample_count(length, spacing))
-            .map(|i| Self::pose_at(side, radius, spacing * i as f64))
-            .collect();
-        Self { side, radius, samples }
-    }
-
-    /// The sample poses mapped into the world from the car's `pose`.
-    pub fn world_points(&self, pose: &Pose) -> Vec<Point> {
-        let mut pts = Vec::with_capacity(self.samples.len() + 1);
-        pts.push(pose.position());
-        pts.extend(self.samples.iter().map(|s| pose.to_world(s.position())));
-        pts
-    }
-}
-
-/// A symmetric tentacle set: `per_side` left tentacles, then as many right.
-#[derive(Debug, Clone, PartialEq)]
-pub struct TentacleSet {
-    /// Left tentacles (tightest first), then right tentacles (tightest first).
-    pub tentacles: Vec<Tentacle>,
-    /// Arc length between samples.
-    pub spacing: f64,
-    /// Arc length of every tentacle.
-    pub length: f64,
-}
-
-impl TentacleSet {
-    /// Radius of tentacle `k` on either side: R_min·ρ^k.
-    pub fn radius(min_radius: f64, rho: f64, k: u32) -> f64 {
-        min_radius * libm::pow(rho, f64::from(k))
-    }
-
-    /// Builds the set. `spacing` must be positive and ≤ `length`.
-    pub fn new(min_radius: f64, rho: f64, per_side: u32, length: f64, spacing: f64) -> Self {
-        let mut tentacles = Vec::with_capacity(2 * per_side as usize);
-        for side in [Side::Left, Side::Right] {
-            for k in 0..per_side {
-                tentacles.push(Tentacle::new(side, Self::radius(min_radius, rho, k), length, spacing));
-            }
-        }
-        Self {
-            tentacles,
-            spacing,
-            length,
-        }
-    }
-
-    /// The set described by a run's parameters.
-    pub fn from_params(p: &Params) -> Self {
-        Self::new(
-            p.min_turn_radius,
-            p.rho,
-            p.tentacles_per_side,
-            p.tentacle_length,
-            p.tentacle_spacing,
-        )
-    }
-
-    /// Index of tentacle `k` (0 = tightest) on `side`.
-    pub fn index(&self, side: Side, k: usize) -> usize {
-        let per_side = self.tentacles.len() / 2;
-        match side {
-            Side::Left => k,
-            Side::Right => per_side + k,
-        }
-    }
-}
+use crate::geom::{Point, Pose};
 
 /// What driving along one tentacle would bring.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -125,15 +29,6 @@ pub struct TentaclePrediction {
     /// Arc length after which the antenna no longer holds any sensed point,
     /// if that happens within the free length (the patent's time to clear).
     pub clear_distance: Option<f64>,
-}
-
-/// Number of samples of a tentacle `length` long sampled every `spacing`.
-fn sample_count(length: f64, spacing: f64) -> usize {
-    if spacing > 0.0 && length.is_finite() {
-        (libm::floor(length / spacing) as usize).min(100_000)
-    } else {
-        0
-    }
 }
 
 /// Predicts every tentacle of `set` from the car's `pose`, the sensed points
@@ -367,6 +262,7 @@ fn antenna_reach(shape: &AntennaShape) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::geom::Side;
     use proptest::prelude::*;
 
     /// The prediction by its definition: every sample against every point.
@@ -420,31 +316,6 @@ mod tests {
                         reference(&local, &t, spacing, length, &antenna, &body)
                     );
                 }
-            }
-        }
-    }
-
-    #[test]
-    fn radii_follow_rho_powers() {
-        let set = TentacleSet::new(60.0, 1.3, 4, 120.0, 2.0);
-        let expected = [60.0, 78.0, 101.4, 131.82];
-        for (k, e) in expected.iter().enumerate() {
-            assert!((set.tentacles[k].radius - e).abs() < 1e-9);
-            assert!((set.tentacles[4 + k].radius - e).abs() < 1e-9);
-            assert_eq!(set.tentacles[k].side, Side::Left);
-            assert_eq!(set.tentacles[4 + k].side, Side::Right);
-        }
-        assert_eq!(set.tentacles[0].samples.len(), 60);
-    }
-
-    #[test]
-    fn samples_lie_on_their_circle() {
-        let set = TentacleSet::new(60.0, 1.3, 2, 120.0, 2.0);
-        for t in &set.tentacles {
-            let centre = Point::new(0.0, t.side.sign() * t.radius);
-            for s in &t.samples {
-                let d = ((s.x - centre.x).powi(2) + (s.y - centre.y).powi(2)).sqrt();
-                assert!((d - t.radius).abs() < 1e-9);
             }
         }
     }
