@@ -1,7 +1,10 @@
 use super::*;
 use crate::geom::Pose;
+use crate::geom::{Point, SimilarityTransform, Vector, heading_vector};
+use crate::map::OccupancyGrid;
 use crate::maxrange::{SensorSpec, cast_ray_dda, scan};
 use alloc::string::String;
+use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 fn close(a: Point, x: f64, y: f64) -> bool {
