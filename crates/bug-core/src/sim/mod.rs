@@ -11,13 +11,16 @@
 //! pose) → goal / step-limit / stuck checks → drawbot on demand. No clock, no
 //! global random state: the same scenario gives the same trace, bit for bit.
 
-use alloc::boxed::Box;
+mod pilot;
+mod report;
+
+pub use pilot::Pilot;
+pub use report::{Report, Trace, TraceRow};
+
 use alloc::string::String;
 use alloc::vec::Vec;
 
-use crate::action::{Algorithm, Decision, Event, Mode, Needs, Outcome, Perception};
-use crate::algorithms;
-use crate::antenna::{Antenna, AntennaReading, detect};
+use crate::action::{Event, Mode, Outcome};
 use crate::collision::{Body, body_clearance, body_collides};
 use crate::drawbot::{DrawInput, Frame, draw};
 use crate::drive::{DriveLimits, Motion, drive};
@@ -26,171 +29,28 @@ use crate::map::OccupancyGrid;
 use crate::mapping::MappingError;
 use crate::maxrange::{RangeNoise, Scan, SensorSpec, scan};
 use crate::online::OnlineMap;
-use crate::params::{AlgorithmKind, ParamError, Params, Scenario};
-use crate::tentacle::{TentaclePrediction, TentacleSet, predict};
-
-/// The decision half of the loop: antenna → tentacle → action, fed with a
-/// pose and a scan from anywhere (simulation or a real sensor).
-#[derive(Debug, Clone)]
-pub struct Pilot {
-    algorithm: Box<dyn Algorithm>,
-    params: Params,
-    body: Body,
-    tentacles: TentacleSet,
-    goal: Point,
-    readings: Vec<AntennaReading>,
-    predictions: Vec<TentaclePrediction>,
-}
-
-impl Pilot {
-    /// A pilot running `kind` toward `goal`. Parameters are not validated
-    /// here; [`Params::validate`] first.
-    pub fn new(kind: AlgorithmKind, params: &Params, goal: Point) -> Self {
-        Self {
-            algorithm: algorithms::create(kind, params),
-            params: params.clone(),
-            body: params.body(),
-            tentacles: TentacleSet::from_params(params),
-            goal,
-            readings: Vec::new(),
-            predictions: Vec::new(),
-        }
-    }
-
-    /// What the next [`Pilot::decide`] needs.
-    pub fn needs(&self) -> Needs {
-        self.algorithm.needs()
-    }
-
-    /// Runs antenna, tentacle and action blocks on one scan.
-    pub fn decide(&mut self, step: u64, pose: Pose, scan: Option<&Scan>) -> Decision {
-        let needs = self.algorithm.needs();
-        let points: &[Point] = scan.map_or(&[], |s| &s.points);
-        self.readings.clear();
-        if needs.antennae || needs.tentacles {
-            self.readings = detect(&pose, points, self.algorithm.antennae(), &self.body);
-        }
-        self.predictions.clear();
-        if needs.tentacles
-            && let Some(i) = self.algorithm.tentacle_antenna()
-            && let Some(a) = self.algorithm.antennae().get(i)
-        {
-            let m = self.algorithm.tentacle_margin().max(0.0);
-            let grown = Body::new(self.body.length + 2.0 * m, self.body.width + 2.0 * m);
-            self.predictions = predict(&pose, points, &self.tentacles, &a.shape, &grown);
-        }
-        let perception = Perception {
-            pose,
-            goal: self.goal,
-            step,
-            scan,
-            antennae: &self.readings,
-            tentacles: &self.predictions,
-            tentacle_set: &self.tentacles,
-            params: &self.params,
-        };
-        self.algorithm.decide(&perception)
-    }
-
-    /// The algorithm's CLI name.
-    pub fn algorithm_name(&self) -> &'static str {
-        self.algorithm.name()
-    }
-
-    /// The algorithm's antennae.
-    pub fn antennae(&self) -> &[Antenna] {
-        self.algorithm.antennae()
-    }
-
-    /// The latest antenna readings.
-    pub fn readings(&self) -> &[AntennaReading] {
-        &self.readings
-    }
-
-    /// The latest tentacle predictions.
-    pub fn predictions(&self) -> &[TentaclePrediction] {
-        &self.predictions
-    }
-
-    /// The tentacle set.
-    pub fn tentacle_set(&self) -> &TentacleSet {
-        &self.tentacles
-    }
-
-    /// The goal.
-    pub fn goal(&self) -> Point {
-        self.goal
-    }
-}
-
-/// One traced cycle.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct TraceRow {
-    /// Cycle number after which this pose holds (0 = start).
-    pub step: u64,
-    /// Pose.
-    pub pose: Pose,
-    /// Mode of the cycle that led here.
-    pub mode: Mode,
-}
-
-/// The recorded poses of a run, every `every`th cycle plus the last.
-#[derive(Debug, Clone, PartialEq, Default)]
-pub struct Trace {
-    /// The rows, in order.
-    pub rows: Vec<TraceRow>,
-}
-
-impl Trace {
-    /// CSV with the header `step,x,y,theta_deg,mode`.
-    pub fn to_csv(&self) -> String {
-        use core::fmt::Write;
-        let mut s = String::from("step,x,y,theta_deg,mode\n");
-        for r in &self.rows {
-            let _ = writeln!(
-                s,
-                "{},{},{},{},{}",
-                r.step,
-                r.pose.x,
-                r.pose.y,
-                r.pose.theta.to_degrees(),
-                r.mode.name()
-            );
-        }
-        s
-    }
-}
-
-/// The summary of a run.
-#[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-pub struct Report {
-    /// How it ended.
-    pub outcome: Outcome,
-    /// Algorithm name.
-    pub algorithm: String,
-    /// Cycles run.
-    pub steps: u64,
-    /// Path length of the reference point.
-    pub path_length: f64,
-    /// Straight-line distance start → goal.
-    pub straight_distance: f64,
-    /// Hit points H, as [x, y].
-    pub hits: Vec<[f64; 2]>,
-    /// Leave points L, as [x, y].
-    pub leaves: Vec<[f64; 2]>,
-    /// Smallest distance between body and obstacle over the run (capped at
-    /// the sensor range).
-    pub min_clearance: f64,
-    /// Final pose as [x, y, theta_deg].
-    pub final_pose: [f64; 3],
-    /// Online sensing only: share of the map's cells the car's scans
-    /// revealed, in [0, 1] (see [`crate::online`]).
-    #[cfg_attr(feature = "serde", serde(default, skip_serializing_if = "Option::is_none"))]
-    pub revealed: Option<f64>,
-}
+use crate::params::{ParamError, Params, Scenario};
 
 /// A running simulation of one scenario. Cloning snapshots it exactly.
+///
+/// ```
+/// use bug_core::prelude::*;
+///
+/// // A 300 × 200 map with a 41 × 41 box between S and T.
+/// let mut map = OccupancyGrid::new(300, 200, 1.0, Vector::zeros()).unwrap();
+/// map.edit(|e| e.fill_rect(130, 80, 170, 120, true));
+/// let params = Params { step: 1.0, ..Params::default() };
+/// let (start, goal) = (Pose::new(50.0, 100.0, 0.0), Point::new(250.0, 100.0));
+/// let scenario = Scenario::new(map, start, goal, params, AlgorithmKind::PolylineBug);
+/// let mut sim = Simulation::new(scenario).unwrap().with_trace();
+/// // One cycle at a time, as a GUI does (drawing `sim.frame()` in between).
+/// while sim.step().is_none() {}
+/// let report = sim.report();
+/// assert_eq!(report.outcome, Outcome::Goal);
+/// assert!(!report.hits.is_empty(), "the box was in the way");
+/// assert!(report.min_clearance > 0.0, "never touched it");
+/// assert_eq!(sim.trace().unwrap().rows.last().unwrap().step, report.steps);
+/// ```
 #[derive(Debug, Clone)]
 pub struct Simulation {
     scenario: Scenario,
