@@ -4,7 +4,7 @@
 //! Entry points: [`Body`], [`body_collides`], [`body_clearance`],
 //! [`body_polygon`]. The body is a length × width rectangle centred on the
 //! reference point, its long side along the heading. Touching a cell's edge
-//! is not a collision; overlapping it by more than [`TOUCH_TOLERANCE`] is.
+//! is not a collision; overlapping it by more than 10⁻⁹ is.
 //! Cell squares and the body are parry2d cuboids, so the test is exact.
 
 use parry2d_f64::query;
@@ -13,8 +13,9 @@ use parry2d_f64::shape::Cuboid;
 use crate::geom::{Point, Pose, Vector};
 use crate::map::OccupancyGrid;
 
-/// Penetration depth below which a contact counts as touching, not overlap.
-pub const TOUCH_TOLERANCE: f64 = 1e-9;
+/// Penetration depth below which a contact counts as touching, not overlap:
+/// a tuning constant of this block, not API.
+const TOUCH_TOLERANCE: f64 = 1e-9;
 
 /// The car body: a rectangle centred on the reference point.
 #[derive(Debug, Clone, Copy, PartialEq)]

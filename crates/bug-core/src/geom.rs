@@ -1,6 +1,7 @@
 //! Geometry: poses, angle wrapping and the patent's 2-D similarity transform.
 //!
-//! Entry points: [`Pose`], [`wrap_angle`], [`SimilarityTransform`].
+//! Entry points: [`Pose`] on [`Point`]s and [`Vector`]s, [`Side`],
+//! [`wrap_angle`], [`heading_vector`], [`distance`], [`SimilarityTransform`].
 //! All trigonometry goes through `libm`, so one input gives the same bits
 //! natively, on a microcontroller and in wasm.
 

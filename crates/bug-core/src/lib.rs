@@ -2,23 +2,35 @@
 //!
 //! A `no_std` + `alloc` rebuild of the simulation platform of patent
 //! CN 104020674 A: Bug-family obstacle avoidance for vehicles whose range
-//! sensor sees less than 360°. The patent's seven Simulink blocks are seven
-//! modules with typed inputs and outputs:
+//! sensor sees less than 360°. Entry points: [`sim::Simulation`] runs a
+//! [`params::Scenario`] and reports on it; [`sim::Pilot`] is its decision
+//! half, for a robot that brings its own scans and poses; [`prelude`]
+//! holds the types most users need.
 //!
-//! | module | patent block |
-//! |---|---|
-//! | [`drive`] | 车辆行驶定位 vehicle positioning |
-//! | [`maxrange`] | 传感器探测 sensor detection |
-//! | [`collision`] | 车身碰撞探测 body collision |
-//! | [`antenna`] | 虚拟触角探测 virtual antennae |
-//! | [`tentacle`] | 转弯路径预测 turn-path prediction |
-//! | [`action`] | 行动决策 decision |
-//! | [`drawbot`] | 绘图 drawing |
+//! ## The seven blocks
+//! The patent's seven Simulink blocks are seven modules with typed inputs
+//! and outputs, run in this order each cycle:
 //!
-//! Around them: [`geom`] (poses, the patent's similarity transform),
-//! [`map`] (occupancy grid + distance field), [`params`] (defaults,
-//! validation, scenarios), [`sim`] (the loop), [`algorithms`].
-//! With the `std` feature, [`io`] reads and writes map files.
+//! | module | patent block | in → out |
+//! |---|---|---|
+//! | [`maxrange`] | 传感器探测 sensor detection | pose, sensor, map → scan (ranges, obstacle points) |
+//! | [`antenna`] | 虚拟触角探测 virtual antennae | pose, scan points, antennae → hit flags, nearest distances |
+//! | [`tentacle`] | 转弯路径预测 turn-path prediction | pose, scan points, tentacles → free length, distance until clear |
+//! | [`action`] | 行动决策 decision | perception, goal, algorithm state → motion, mode, events |
+//! | [`drive`] | 车辆行驶定位 vehicle positioning | pose, motion, step → next pose |
+//! | [`collision`] | 车身碰撞探测 body collision | pose, body, map → collided?, clearance |
+//! | [`drawbot`] | 绘图 drawing | state → [`drawbot::Frame`], data only |
+//!
+//! ## Around them
+//! - [`geom`] — poses, angles wrapped to (−π, π], the patent's similarity transform.
+//! - [`map`] — the occupancy grid, its edits and its distance field.
+//! - [`params`] — every parameter with its default and range; scenarios.
+//! - [`algorithms`] — the Bug algorithms behind the [`action::Algorithm`] trait.
+//! - [`sim`] — the loop that runs the blocks, its pilot, trace and report.
+//! - [`mapping`] — scans taken at known poses fused into an occupancy grid.
+//! - [`online`] — online sensing: the car plans on the map its own scans build.
+//! - [`io`] (feature `std`) — map files: pictures, Moving AI, ROS, scan logs.
+//! - [`prelude`] — the types most users need, in one `use`.
 //!
 //! Frames: world X right, Y up, heading θ from +X in (−π, π]; image row 0
 //! is the top of the map. Float maths go through `libm` everywhere, so a

@@ -10,11 +10,12 @@
 //! Frames. A scan is taken in a sensor frame A. Beam i leaves A's origin at
 //! angle αᵢ = `angle_min` + i·`angle_increment` and returns at range rᵢ, so
 //! its end point in A is p_A = rᵢ·(cos αᵢ, sin αᵢ). The patent's similarity
-//! transform ([`SimilarityTransform`]) places it in the world W:
-//! p_W = k·R(θ)·p_A + t_A, with θ the rotation of A in W, t_A the offset of
-//! A's origin and k the scale from sensor units to world units. The beam
-//! runs from t_A to p_W. The grid is in W, laid out like
-//! [`OccupancyGrid`]: row 0 at the top, `origin` at the bottom-left corner.
+//! transform ([`SimilarityTransform`](crate::geom::SimilarityTransform))
+//! places it in the world W: p_W = k·R(θ)·p_A + t_A, with θ the rotation of
+//! A in W, t_A the offset of A's origin and k the scale from sensor units to
+//! world units. The beam runs from t_A to p_W. The grid is in W, laid out
+//! like [`OccupancyGrid`](crate::map::OccupancyGrid): row 0 at the top,
+//! `origin` at the bottom-left corner.
 //!
 //! Fusion is the log-odds occupancy update (Moravec and Elfes, 1985; Thrun,
 //! Burgard and Fox, *Probabilistic Robotics*, ch. 9). Each beam is walked

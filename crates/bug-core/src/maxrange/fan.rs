@@ -16,7 +16,7 @@ use super::walk::{GridRay, GridView, Walker, ended, hit, miss};
 /// work to hide the latency of one ray's leap-load-leap chain.
 const LANES: usize = 4;
 
-/// [`cast_ray_marching`] for many rays from one origin, into `out` (cleared
+/// [`cast_ray_marching`](super::cast_ray_marching) for many rays from one origin, into `out` (cleared
 /// first) in the order of `dirs`. Each ray gives exactly what the single
 /// cast gives; the rays are only interleaved, four at a time, so that
 /// the processor overlaps their dependent loads.
