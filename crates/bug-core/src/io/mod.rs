@@ -3,14 +3,14 @@
 //! Entry points: [`load_map_file`] and [`save_map_file`] choose the format by
 //! extension; [`image_map`] reads and writes pictures (PNG, JPEG, BMP, PGM),
 //! dark = obstacle; [`movingai`] the Moving AI `.map` grids and `.scen`
-//! problem lists; [`ros`] ROS map_server `.yaml` + image maps. Every error is
-//! an [`IoError`] naming the file (and the line, for text formats).
+//! problem lists; [`ros`] ROS map_server `.yaml` + image maps; [`scan`]
+//! laser scan logs (CARMEN, JSON Lines, CSV) for mapping and replay. Every
+//! error is an [`IoError`] naming the file (and the line, for text formats).
 
-pub mod carmen;
 pub mod image_map;
 pub mod movingai;
 pub mod ros;
-pub mod scanfile;
+pub mod scan;
 
 use alloc::string::{String, ToString};
 use std::path::Path;
@@ -24,7 +24,7 @@ pub use movingai::{
     parse_scen, save_movingai_map, save_scen, scen_string,
 };
 pub use ros::{RosMapMeta, RosMode, load_ros_map, load_ros_map_with_meta, parse_ros_yaml, save_ros_map};
-pub use scanfile::{LoggedScan, ScanFormat, ScanLog, load_scan_log, parse_scan_log};
+pub use scan::{LoggedScan, ScanFormat, ScanLog, load_scan_log, parse_scan_log};
 
 use crate::map::{MapError, OccupancyGrid};
 

@@ -1,5 +1,5 @@
 use super::*;
-use crate::io::scanfile::{ScanFormat, parse_scan_log};
+use crate::io::scan::{ScanFormat, parse_scan_log};
 use alloc::collections::BTreeSet;
 use rand_core::{Rng, SeedableRng};
 use rand_pcg::Pcg64Mcg;

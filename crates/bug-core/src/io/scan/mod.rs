@@ -3,7 +3,7 @@
 //!
 //! Entry points: [`load_scan_log`] (format by extension, else by content),
 //! [`parse_scan_log`], [`ScanLog`] and [`LoggedScan`]. Three formats:
-//! - CARMEN logs (`.log`, `.clf`): see [`super::carmen`].
+//! - CARMEN logs (`.log`, `.clf`): see [`carmen`].
 //! - JSON Lines (`.json`, `.jsonl`, `.ndjson`): one object per line, the same
 //!   fields as the HIL protocol's `scan` message:
 //!   `{"pose":[x,y,theta],"angle_min":a,"angle_increment":da,"ranges":[r0,r1,...]}`
@@ -24,9 +24,13 @@ use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use std::path::Path;
 
-use super::{IoError, carmen};
+use super::IoError;
 use crate::geom::{Point, Pose};
 use crate::maxrange::Scan;
+
+pub mod carmen;
+mod csv;
+mod jsonl;
 
 /// Most beams accepted in one scan.
 pub const MAX_BEAMS: usize = 100_000;
@@ -143,14 +147,14 @@ impl ScanLog {
 
 /// Collects records and errors while a file is read.
 #[derive(Debug)]
-pub(super) struct Collector<'a> {
-    pub(super) log: ScanLog,
+struct Collector<'a> {
+    log: ScanLog,
     name: &'a str,
     lenient: bool,
 }
 
 impl<'a> Collector<'a> {
-    pub(super) fn new(name: &'a str, lenient: bool) -> Self {
+    fn new(name: &'a str, lenient: bool) -> Self {
         Self {
             log: ScanLog::default(),
             name,
@@ -159,7 +163,7 @@ impl<'a> Collector<'a> {
     }
 
     /// Records a bad line: an error, or a skipped line when lenient.
-    pub(super) fn bad(&mut self, line: usize, message: String) -> Result<(), IoError> {
+    fn bad(&mut self, line: usize, message: String) -> Result<(), IoError> {
         if self.lenient {
             self.log.skipped.push(SkippedLine { line, message });
             Ok(())
@@ -220,8 +224,8 @@ pub fn parse_scan_log(text: &str, name: &str, format: ScanFormat, lenient: bool)
     let mut out = Collector::new(name, lenient);
     match format {
         ScanFormat::Carmen => carmen::parse_into(text, &mut out)?,
-        ScanFormat::JsonLines => parse_lines(text, &mut out, |t, line| parse_json_line(t, line).map(Some))?,
-        ScanFormat::Csv => parse_csv(text, &mut out)?,
+        ScanFormat::JsonLines => jsonl::parse_into(text, &mut out)?,
+        ScanFormat::Csv => csv::parse_into(text, &mut out)?,
     }
     out.finish()
 }
@@ -256,118 +260,7 @@ fn parse_lines(
     Ok(())
 }
 
-#[derive(serde::Deserialize)]
-struct JsonLine {
-    #[serde(rename = "type", default)]
-    kind: Option<String>,
-    #[serde(default)]
-    pose: Option<[f64; 3]>,
-    #[serde(default)]
-    goal: Option<[f64; 2]>,
-    #[serde(default)]
-    angle_min: Option<f64>,
-    #[serde(default)]
-    angle_increment: Option<f64>,
-    #[serde(default)]
-    ranges: Option<Vec<Option<f64>>>,
-    #[serde(default)]
-    max_range: Option<f64>,
-    #[serde(default)]
-    time: Option<f64>,
-}
-
-fn parse_json_line(t: &str, line: usize) -> Result<Record, String> {
-    if t.starts_with('[') {
-        return Err("expected one JSON object per line (JSON Lines), found an array".to_string());
-    }
-    let v: JsonLine = serde_json::from_str(t).map_err(|e| format_json_error(&e))?;
-    let need = |field: &str, v: Option<f64>| v.ok_or_else(|| alloc::format!("missing field `{field}`"));
-    let pose = |p: Option<[f64; 3]>| -> Result<Pose, String> {
-        let [x, y, th] = p.ok_or_else(|| "missing field `pose`".to_string())?;
-        finite_pose(x, y, th)
-    };
-    match v.kind.as_deref() {
-        None | Some("scan") => {
-            let ranges = v.ranges.ok_or_else(|| "missing field `ranges`".to_string())?;
-            let scan = LoggedScan {
-                line,
-                pose: pose(v.pose)?,
-                angle_min: finite("angle_min", need("angle_min", v.angle_min)?)?,
-                angle_increment: finite("angle_increment", need("angle_increment", v.angle_increment)?)?,
-                ranges: ranges.into_iter().map(|r| r.unwrap_or(f64::NAN)).collect(),
-                max_range: v.max_range.map(|m| positive("max_range", m)).transpose()?,
-                timestamp: v.time,
-            };
-            check_beams(scan.ranges.len())?;
-            Ok(Record::Scan(scan))
-        }
-        Some("pose") => Ok(Record::Odometry(OdometryRecord {
-            line,
-            pose: pose(v.pose)?,
-            timestamp: v.time,
-        })),
-        Some("hello") => {
-            let [x, y] = v.goal.ok_or_else(|| "hello without `goal`".to_string())?;
-            Ok(Record::Goal(Point::new(finite("goal x", x)?, finite("goal y", y)?)))
-        }
-        Some(other) => Err(alloc::format!("unknown type '{other}' (expected scan, pose or hello)")),
-    }
-}
-
-/// serde_json's message with its "at line 1 column N" tail turned into a
-/// column (the line is the file's, not the object's).
-fn format_json_error(e: &serde_json::Error) -> String {
-    let msg = e.to_string();
-    match msg.rfind(" at line ") {
-        Some(i) => alloc::format!("bad JSON: {} (column {})", &msg[..i], e.column()),
-        None => alloc::format!("bad JSON: {msg}"),
-    }
-}
-
-fn parse_csv(text: &str, out: &mut Collector<'_>) -> Result<(), IoError> {
-    let mut first = true;
-    parse_lines(text, out, |t, line| {
-        let fields: Vec<&str> = t.split(',').map(str::trim).collect();
-        let is_first = core::mem::replace(&mut first, false);
-        if is_first && fields.first().is_some_and(|f| f.parse::<f64>().is_err()) {
-            return Ok(None); // the header
-        }
-        parse_csv_fields(&fields, line).map(|s| Some(Record::Scan(s)))
-    })
-}
-
-fn parse_csv_fields(fields: &[&str], line: usize) -> Result<LoggedScan, String> {
-    if fields.len() < 6 {
-        return Err(alloc::format!(
-            "{} fields, expected x,y,theta,angle_min,angle_increment and at least one range",
-            fields.len()
-        ));
-    }
-    let num = |k: usize, what: &str| -> Result<f64, String> {
-        let f = fields[k];
-        f.parse::<f64>()
-            .map_err(|_| alloc::format!("{what} (field {}) '{f}' is not a number", k + 1))
-    };
-    let pose = finite_pose(num(0, "x")?, num(1, "y")?, num(2, "theta")?)?;
-    let angle_min = finite("angle_min", num(3, "angle_min")?)?;
-    let angle_increment = finite("angle_increment", num(4, "angle_increment")?)?;
-    let mut ranges = Vec::with_capacity(fields.len() - 5);
-    for (k, f) in fields.iter().enumerate().skip(5) {
-        ranges.push(if f.is_empty() { f64::NAN } else { num(k, "range")? });
-    }
-    check_beams(ranges.len())?;
-    Ok(LoggedScan {
-        line,
-        pose,
-        angle_min,
-        angle_increment,
-        ranges,
-        max_range: None,
-        timestamp: None,
-    })
-}
-
-pub(super) fn finite(what: &str, v: f64) -> Result<f64, String> {
+fn finite(what: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() {
         Ok(v)
     } else {
@@ -375,15 +268,7 @@ pub(super) fn finite(what: &str, v: f64) -> Result<f64, String> {
     }
 }
 
-fn positive(what: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() && v > 0.0 {
-        Ok(v)
-    } else {
-        Err(alloc::format!("{what} {v} must be positive and finite"))
-    }
-}
-
-pub(super) fn finite_pose(x: f64, y: f64, theta: f64) -> Result<Pose, String> {
+fn finite_pose(x: f64, y: f64, theta: f64) -> Result<Pose, String> {
     if x.is_finite() && y.is_finite() && theta.is_finite() {
         Ok(Pose::new(x, y, theta))
     } else {
@@ -391,7 +276,7 @@ pub(super) fn finite_pose(x: f64, y: f64, theta: f64) -> Result<Pose, String> {
     }
 }
 
-pub(super) fn check_beams(n: usize) -> Result<(), String> {
+fn check_beams(n: usize) -> Result<(), String> {
     if n == 0 {
         Err("a scan needs at least one range".to_string())
     } else if n > MAX_BEAMS {

@@ -3,7 +3,7 @@
 //! are published.
 //!
 //! Entry points: [`parse_carmen_line`] (one line, for streaming and tests)
-//! and, through [`super::scanfile::load_scan_log`], whole files. One message
+//! and, through [`super::load_scan_log`], whole files. One message
 //! per line, its first word the message name; `#` starts a comment.
 //! - `FLASER n r₁ … rₙ x y θ odom_x odom_y odom_θ [ipc_time host logger_time]`:
 //!   the front laser in the old format. Beam geometry is not stored; as in
@@ -17,7 +17,7 @@
 //! - `TRUEPOS true_x true_y true_θ odom_x odom_y odom_θ [...]`: a corrected
 //!   (ground-truth) pose beside the odometry pose of the same instant.
 //! - `PARAM name value [...]`: `robot_front_laser_max` gives the max range
-//!   ([`ScanLog::no_return`](super::scanfile::ScanLog::no_return)); without
+//!   ([`ScanLog::no_return`](super::ScanLog::no_return)); without
 //!   it, the log's saturation value (its largest reading) stands in.
 //!
 //! Each scan takes the laser's own pose fields (x y θ of FLASER, laser_x
@@ -26,16 +26,16 @@
 //! lines is the other, corrected-pose variant: every later scan is moved by
 //! the correction truth ∘ odom⁻¹ of the latest `TRUEPOS`. The messages in
 //! [`UNUSED_MESSAGES`] (`NEFF`, `SYNC`, rear lasers, raw lasers, ...) are
-//! counted in [`ScanLog::ignored`](super::scanfile::ScanLog::ignored); any
+//! counted in [`ScanLog::ignored`](super::ScanLog::ignored); any
 //! other name is a bad line, so a line cut short inside its name is caught.
 
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
 use core::f64::consts::PI;
 
-use super::IoError;
-use super::scanfile::{Collector, LoggedScan, MAX_BEAMS, OdometryRecord, check_beams, finite, finite_pose};
+use super::{Collector, LoggedScan, MAX_BEAMS, OdometryRecord, check_beams, finite, finite_pose};
 use crate::geom::{Point, Pose};
+use crate::io::IoError;
 
 /// One parsed line of a CARMEN log.
 #[derive(Debug, Clone, PartialEq)]
