@@ -6,7 +6,6 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow};
-use bug_core::io::{MAX_IMAGE_SIDE, load_image_map_bytes};
 use bug_core::prelude::*;
 use clap::Args;
 use rayon::prelude::*;
@@ -16,18 +15,15 @@ use crate::common::summary_line;
 use crate::render::{PictureArgs, drive};
 use crate::results::{Row, summary};
 
-/// The map the project ships as `maps/default.png` (640 × 400, the patent's size).
-pub const DEFAULT_MAP_PNG: &[u8] = include_bytes!("../../../maps/default.png");
-
 /// The default scenario's start (120, 200) heading 0° and goal (400, 200):
 /// the patent's walk distance 280 through the block and the pocket.
 pub const DEFAULT_START: (f64, f64, f64) = (120.0, 200.0, 0.0);
 /// Goal of the default scenario.
 pub const DEFAULT_GOAL: (f64, f64) = (400.0, 200.0);
 
-/// The embedded default map.
+/// The embedded default map ([`bug_core::io::DEFAULT_MAP_PNG`]).
 pub fn default_map() -> Result<OccupancyGrid> {
-    load_image_map_bytes(DEFAULT_MAP_PNG, "default.png", MAX_IMAGE_SIDE).map_err(|e| anyhow!("{e}"))
+    bug_core::io::default_map().map_err(|e| anyhow!("{e}"))
 }
 
 /// The default scenario for `kind` with `params`.

@@ -16,7 +16,7 @@ use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// The map the app opens on (`maps/default.png`, 640 × 400).
-pub const DEFAULT_MAP_PNG: &[u8] = include_bytes!("../../../maps/default.png");
+pub use bug_core::io::DEFAULT_MAP_PNG;
 
 /// Identifies a bugsim scenario file.
 pub const SCENARIO_FORMAT: &str = "bugsim-scenario";

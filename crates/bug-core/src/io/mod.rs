@@ -4,7 +4,8 @@
 //! extension; [`image_map`] reads and writes pictures (PNG, JPEG, BMP, PGM),
 //! dark = obstacle; [`movingai`] the Moving AI `.map` grids and `.scen`
 //! problem lists; [`ros`] ROS map_server `.yaml` + image maps; [`scan`]
-//! laser scan logs (CARMEN, JSON Lines, CSV) for mapping and replay. Every
+//! laser scan logs (CARMEN, JSON Lines, CSV) for mapping and replay;
+//! [`DEFAULT_MAP_PNG`] and [`default_map`] the map the project ships. Every
 //! error is an [`IoError`] naming the file (and the line, for text formats).
 
 pub mod image_map;
@@ -138,5 +139,27 @@ pub fn save_map_file(map: &OccupancyGrid, path: &Path) -> Result<(), IoError> {
         "map" => save_movingai_map(map, path),
         "yaml" | "yml" => save_ros_map(map, path),
         _ => save_image_map(map, path),
+    }
+}
+
+/// The map the project ships as `maps/default.png`: 640 × 400 cells, the
+/// patent's window, with the block and the pocket of its figures. Embedded
+/// so the CLI's demo and the GUI's first window need no file.
+pub const DEFAULT_MAP_PNG: &[u8] = include_bytes!("../../../../maps/default.png");
+
+/// Decodes [`DEFAULT_MAP_PNG`]. It always decodes; the error is kept so
+/// callers handle it like any other map instead of panicking.
+pub fn default_map() -> Result<OccupancyGrid, IoError> {
+    load_image_map_bytes(DEFAULT_MAP_PNG, "maps/default.png", MAX_IMAGE_SIDE)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn the_default_map_is_the_patents_640_by_400_window() {
+        let map = super::default_map().expect("the shipped map decodes");
+        assert_eq!((map.width(), map.height(), map.cell_size()), (640, 400, 1.0));
+        let file = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../maps/default.png"));
+        assert_eq!(super::load_image_map(file).expect("maps/default.png"), map);
     }
 }
