@@ -8,23 +8,22 @@
 //! I/N` keeps the I-th of N contiguous blocks of scenarios, so concatenating
 //! the outputs of shards 0..N in order gives the unsharded output.
 
-use alloc::sync::Arc;
 use core::panic::AssertUnwindSafe;
-use std::collections::HashMap;
 use std::io::IsTerminal;
 use std::panic::catch_unwind;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
-use bug_core::io::{ScenEntry, find_scen_map, load_scen};
+use bug_core::io::{find_scen_map, load_scen};
 use bug_core::prelude::*;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::common::{Scale, file_name, load_map, load_params, parse_algorithm, rescale, write_text};
+use crate::common::{Scale, file_name, load_params, parse_algorithm, write_text};
 use crate::results::{Row, summary, to_csv, to_jsonl};
+use crate::scenario::{MapCache, Problem, problem_of};
 
 /// Arguments of `bugsim batch`.
 #[derive(Debug, Args)]
@@ -77,92 +76,6 @@ pub struct BatchArgs {
     /// Exit with an error if any run ended in `error`.
     #[arg(long)]
     pub strict: bool,
-}
-
-/// One scenario of a batch, map loaded and scaled.
-#[derive(Debug, Clone)]
-pub struct Problem {
-    /// Stable id (`FILE#INDEX` or the TOML id).
-    pub id: String,
-    /// The map.
-    pub map: Arc<OccupancyGrid>,
-    /// Map file name.
-    pub map_name: String,
-    /// Start pose.
-    pub start: Pose,
-    /// Goal.
-    pub goal: Point,
-    /// Optimal length in world units, when known.
-    pub optimal: Option<f64>,
-}
-
-/// The scenario of one problem.
-pub fn scen_scenario(p: &Problem, params: Params, algorithm: AlgorithmKind) -> Scenario {
-    Scenario::new((*p.map).clone(), p.start, p.goal, params, algorithm)
-}
-
-/// Loaded maps, by path and scale (the parameters are the same for a batch).
-#[derive(Default)]
-struct MapCache(HashMap<(PathBuf, String), Arc<OccupancyGrid>>);
-
-impl MapCache {
-    fn get(&mut self, path: &Path, scale: Option<Scale>, params: &Params) -> Result<Arc<OccupancyGrid>> {
-        let scale = scale.unwrap_or_else(|| Scale::default_for(path));
-        let key = (path.to_path_buf(), format!("{scale:?}"));
-        if let Some(m) = self.0.get(&key) {
-            return Ok(m.clone());
-        }
-        let map = load_map(path)?;
-        let size = scale.cell_size(map.cell_size(), params);
-        let m = Arc::new(rescale(map, size)?);
-        self.0.insert(key, m.clone());
-        Ok(m)
-    }
-}
-
-/// A problem of a `.scen` file: start at the start cell's centre heading
-/// for the goal cell's centre.
-fn problem_of(scen: &Path, index: usize, e: &ScenEntry, map_path: &Path, map: Arc<OccupancyGrid>) -> Result<Problem> {
-    if (e.map_width, e.map_height) != (map.width(), map.height()) {
-        bail!(
-            "{}:{}: problem is for a {} x {} map but {} is {} x {}",
-            scen.display(),
-            e.line,
-            e.map_width,
-            e.map_height,
-            map_path.display(),
-            map.width(),
-            map.height()
-        );
-    }
-    let (s, g) = (e.start_point(&map), e.goal_point(&map));
-    let heading = if s == g { 0.0 } else { (g.y - s.y).atan2(g.x - s.x) };
-    Ok(Problem {
-        id: format!("{}#{index}", file_name(scen)),
-        optimal: Some(e.optimal_world(&map)),
-        map_name: file_name(map_path),
-        start: Pose::new(s.x, s.y, heading),
-        goal: g,
-        map,
-    })
-}
-
-/// Problem `index` of one `.scen` file (for `run --scen`).
-pub fn scen_problem(
-    scen: &Path,
-    index: usize,
-    dirs: &[PathBuf],
-    scale: Option<Scale>,
-    params: &Params,
-) -> Result<Problem> {
-    let file = load_scen(scen).map_err(|e| anyhow!("{e}"))?;
-    let e = file
-        .entries
-        .get(index)
-        .ok_or_else(|| anyhow!("{}: no problem {index} (it has {})", scen.display(), file.entries.len()))?;
-    let path = find_scen_map(scen, e, dirs).map_err(|e| anyhow!("{e}"))?;
-    let map = MapCache::default().get(&path, scale, params)?;
-    problem_of(scen, index, e, &path, map)
 }
 
 /// Indices `k·n/limit` for k < limit: an even sample of `0..n`.
@@ -292,7 +205,7 @@ fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Ro
         params.max_steps = params.max_steps.min(limit as u64);
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
-        Simulation::new(scen_scenario(p, params, kind))
+        Simulation::new(p.scenario(params, kind))
             .map(|mut sim| sim.run())
             .map_err(|e| e.to_string())
     }));

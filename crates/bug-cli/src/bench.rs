@@ -20,7 +20,7 @@ use bug_core::prelude::*;
 use clap::Args;
 
 use crate::batch::chosen_algorithms;
-use crate::demo::{default_map, default_scenario};
+use crate::scenario::{default_map, default_scenario};
 
 /// Arguments of `bugsim bench`.
 #[derive(Debug, Args)]

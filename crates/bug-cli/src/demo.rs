@@ -5,33 +5,16 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Context, Result};
 use bug_core::prelude::*;
 use clap::Args;
 use rayon::prelude::*;
 
 use crate::batch::chosen_algorithms;
 use crate::common::summary_line;
-use crate::render::{PictureArgs, drive};
+use crate::picture::{PictureArgs, drive};
 use crate::results::{Row, summary};
-
-/// The default scenario's start (120, 200) heading 0° and goal (400, 200):
-/// the patent's walk distance 280 through the block and the pocket.
-pub const DEFAULT_START: (f64, f64, f64) = (120.0, 200.0, 0.0);
-/// Goal of the default scenario.
-pub const DEFAULT_GOAL: (f64, f64) = (400.0, 200.0);
-
-/// The embedded default map ([`bug_core::io::DEFAULT_MAP_PNG`]).
-pub fn default_map() -> Result<OccupancyGrid> {
-    bug_core::io::default_map().map_err(|e| anyhow!("{e}"))
-}
-
-/// The default scenario for `kind` with `params`.
-pub fn default_scenario(map: OccupancyGrid, kind: AlgorithmKind, params: Params) -> Scenario {
-    let (x, y, t) = DEFAULT_START;
-    let goal = Point::new(DEFAULT_GOAL.0, DEFAULT_GOAL.1);
-    Scenario::new(map, Pose::new(x, y, f64::to_radians(t)), goal, params, kind)
-}
+use crate::scenario::{default_map, default_scenario};
 
 /// Arguments of `bugsim demo`.
 #[derive(Debug, Args)]

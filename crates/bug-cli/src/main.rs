@@ -10,10 +10,12 @@ mod common;
 mod demo;
 mod hil;
 mod mapcmd;
+mod picture;
 mod render;
 mod results;
 mod run;
 mod scans;
+mod scenario;
 mod svg;
 
 use std::process::ExitCode;
