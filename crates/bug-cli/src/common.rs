@@ -156,8 +156,8 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
 }
 
-/// One-line summary of a report.
-pub fn summary_line(map_name: &str, r: &Report) -> String {
+/// The one-line summary of one run's report, as `run` and `demo` print it.
+pub fn report_line(map_name: &str, r: &Report) -> String {
     format!(
         "{} on {}: {} after {} steps, path {:.2} (straight {:.2}), {} hit(s), {} leave(s), min clearance {:.2}",
         r.algorithm,

@@ -11,7 +11,7 @@ use clap::Args;
 use rayon::prelude::*;
 
 use crate::batch::chosen_algorithms;
-use crate::common::summary_line;
+use crate::common::report_line;
 use crate::picture::{PictureArgs, drive};
 use crate::results::{Row, summary};
 use crate::scenario::{default_map, default_scenario};
@@ -47,7 +47,7 @@ pub fn execute(args: &DemoArgs) -> Result<()> {
     let mut rows = Vec::new();
     for (kind, result) in algorithms.iter().zip(results) {
         let (report, ms) = result?;
-        println!("{}", summary_line("default.png", &report));
+        println!("{}", report_line("default.png", &report));
         let straight = Some(report.straight_distance);
         rows.push(Row::from_report("default", "default.png", straight, &report, ms));
         println!(

@@ -157,8 +157,8 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| String::from("-"), |v| format!("{v:.digits$}"))
 }
 
-/// One line of the summary table.
-fn summary_line(out: &mut String, label: &str, rows: &[&Row]) {
+/// One row of the summary table: the runs `rows` aggregated under `label`.
+fn summary_row(out: &mut String, label: &str, rows: &[&Row]) {
     let count = |o: &str| rows.iter().filter(|r| r.outcome == o).count();
     let runs = rows.len();
     let goal = count("goal");
@@ -203,7 +203,7 @@ pub fn summary(rows: &[Row], algorithms: &[&str]) -> String {
     );
     for a in algorithms {
         let mine: Vec<&Row> = rows.iter().filter(|r| r.algorithm == *a).collect();
-        summary_line(&mut out, a, &mine);
+        summary_row(&mut out, a, &mine);
     }
     let mut maps: Vec<&str> = Vec::new();
     for r in rows {
@@ -216,7 +216,7 @@ pub fn summary(rows: &[Row], algorithms: &[&str]) -> String {
             for a in algorithms {
                 let mine: Vec<&Row> = rows.iter().filter(|r| r.algorithm == *a && r.map == *m).collect();
                 if !mine.is_empty() {
-                    summary_line(&mut out, &format!("{m} / {a}"), &mine);
+                    summary_row(&mut out, &format!("{m} / {a}"), &mine);
                 }
             }
         }

@@ -7,7 +7,7 @@ use anyhow::{Result, anyhow};
 use bug_core::prelude::*;
 use clap::Args;
 
-use crate::common::{summary_line, write_text};
+use crate::common::{report_line, write_text};
 use crate::picture::{PictureArgs, drive_sim};
 use crate::scenario::ScenarioArgs;
 
@@ -49,7 +49,7 @@ pub fn execute(args: &RunArgs) -> Result<()> {
 
 /// Prints the summary line and writes the JSON report and CSV trace.
 fn print_and_save(args: &RunArgs, map_name: &str, report: &Report, trace: Option<&Trace>) -> Result<()> {
-    let mut line = summary_line(map_name, report);
+    let mut line = report_line(map_name, report);
     if let Some(r) = report.revealed {
         line.push_str(&format!(", revealed {:.1} % of the map", 100.0 * r));
     }
