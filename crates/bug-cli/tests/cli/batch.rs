@@ -2,11 +2,9 @@
 //! determinism across job counts, shards, bucket/limit sampling, error rows,
 //! `--strict`, TOML scenario lists and every input error.
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 
 /// Problems on [`ROOM_MAP`]; problem 3 starts inside the wall (column 6).
 const ROOM_SCEN: &str = "version 1

@@ -1,9 +1,7 @@
 //! `bugsim demo` (no arguments: every Bug algorithm on the embedded default
 //! map, pictures in ./bugsim-demo/) and `bugsim bench --json`.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 fn bug_algorithms() -> Vec<&'static str> {
     bug_core::params::AlgorithmKind::ALL

@@ -1,6 +1,5 @@
 //! The harness of the CLI tests: the built `bugsim`, the repository's maps,
 //! the shared real data (when present) and small hand-made files.
-#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

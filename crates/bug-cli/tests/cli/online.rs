@@ -2,9 +2,7 @@
 //! summary and the JSON report carry the revealed share, and a run without
 //! it keeps its JSON unchanged.
 
-mod common;
-
-use common::*;
+use crate::common::*;
 
 fn run(t: &std::path::Path, extra: &[&str]) -> (String, serde_json::Value) {
     let default = map("default.png");

@@ -3,12 +3,10 @@
 //! evenly sampled problems each, every Bug algorithm, two jobs. The numbers
 //! it prints go into BENCHMARKS.md; here it checks that the runs are sound.
 
-mod common;
-
 use std::collections::HashMap;
 
 use bug_core::io::load_scen;
-use common::*;
+use crate::common::*;
 
 const SCEN: [&str; 4] = [
     "arena.map.scen",

@@ -2,15 +2,11 @@
 //! `--lenient`, both outputs, and the whole path on the real Intel Research
 //! Lab log — build the map, save it, load it back, run both Bug algorithms.
 
-mod common;
-
-extern crate alloc;
-
 use alloc::collections::VecDeque;
 
 use bug_core::io::load_map_file;
 use bug_core::prelude::*;
-use common::*;
+use crate::common::*;
 
 /// A scan of the square room [0, 10] × [0, 10] (world units) from (x, y),
 /// heading 0, by a 360° laser of 720 beams: each beam ends on the nearest

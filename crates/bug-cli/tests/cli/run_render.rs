@@ -2,11 +2,9 @@
 //! map's size × zoom, animated GIF), runs from a `.scen` problem, and the
 //! errors of a single run.
 
-mod common;
-
 use std::path::Path;
 
-use common::*;
+use crate::common::*;
 use image::AnimationDecoder;
 use image::codecs::gif::GifDecoder;
 

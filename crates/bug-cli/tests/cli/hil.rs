@@ -3,14 +3,12 @@
 //! random lines through it; and the replay client on a hand-made and on the
 //! real Intel log.
 
-mod common;
-
 use core::time::Duration;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::TcpStream;
 use std::process::{Child, Stdio};
 
-use common::*;
+use crate::common::*;
 use serde_json::{Value, json};
 
 /// A running `bugsim hil --listen 127.0.0.1:0`, killed on drop.

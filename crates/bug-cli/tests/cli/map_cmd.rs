@@ -2,12 +2,10 @@
 //! Moving AI `.map` and ROS map_server maps, on hand-made files and on the
 //! real ones in ../shared/data.
 
-mod common;
-
 use std::path::Path;
 
 use bug_core::io::{load_image_map, load_map_file, load_movingai_map, load_ros_map};
-use common::*;
+use crate::common::*;
 use image::{GrayImage, Luma, RgbImage};
 
 /// A 5 × 3 picture: black = obstacle.

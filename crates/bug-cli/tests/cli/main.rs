@@ -1,0 +1,16 @@
+//! The integration tests of `bugsim`, one test binary for the whole CLI so
+//! it links once: one module per command family, sharing the harness in
+//! [`common`] (the built binary, the repository's maps, ../shared/data).
+
+extern crate alloc;
+
+mod common;
+
+mod batch;
+mod batch_movingai;
+mod demo_bench;
+mod hil;
+mod map_cmd;
+mod online;
+mod run_render;
+mod scans;
