@@ -5,37 +5,16 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result, anyhow};
-use bug_core::io::{MAX_IMAGE_SIDE, load_image_map_bytes};
+use anyhow::{Context, Result};
 use bug_core::prelude::*;
 use clap::Args;
 use rayon::prelude::*;
 
 use crate::batch::chosen_algorithms;
-use crate::common::summary_line;
-use crate::render::{PictureArgs, drive};
+use crate::common::report_line;
+use crate::picture::{PictureArgs, drive};
 use crate::results::{Row, summary};
-
-/// The map the project ships as `maps/default.png` (640 × 400, the patent's size).
-pub const DEFAULT_MAP_PNG: &[u8] = include_bytes!("../../../maps/default.png");
-
-/// The default scenario's start (120, 200) heading 0° and goal (400, 200):
-/// the patent's walk distance 280 through the block and the pocket.
-pub const DEFAULT_START: (f64, f64, f64) = (120.0, 200.0, 0.0);
-/// Goal of the default scenario.
-pub const DEFAULT_GOAL: (f64, f64) = (400.0, 200.0);
-
-/// The embedded default map.
-pub fn default_map() -> Result<OccupancyGrid> {
-    load_image_map_bytes(DEFAULT_MAP_PNG, "default.png", MAX_IMAGE_SIDE).map_err(|e| anyhow!("{e}"))
-}
-
-/// The default scenario for `kind` with `params`.
-pub fn default_scenario(map: OccupancyGrid, kind: AlgorithmKind, params: Params) -> Scenario {
-    let (x, y, t) = DEFAULT_START;
-    let goal = Point::new(DEFAULT_GOAL.0, DEFAULT_GOAL.1);
-    Scenario::new(map, Pose::new(x, y, f64::to_radians(t)), goal, params, kind)
-}
+use crate::scenario::{default_map, default_scenario};
 
 /// Arguments of `bugsim demo`.
 #[derive(Debug, Args)]
@@ -68,7 +47,7 @@ pub fn execute(args: &DemoArgs) -> Result<()> {
     let mut rows = Vec::new();
     for (kind, result) in algorithms.iter().zip(results) {
         let (report, ms) = result?;
-        println!("{}", summary_line("default.png", &report));
+        println!("{}", report_line("default.png", &report));
         let straight = Some(report.straight_distance);
         rows.push(Row::from_report("default", "default.png", straight, &report, ms));
         println!(
