@@ -143,12 +143,10 @@ fn parse_numbers(flag: &str, s: &str, n: usize) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// Parses an algorithm name.
+/// Parses an algorithm name (bug-core's `FromStr`, whose message lists the
+/// known names) into the CLI's error type.
 pub fn parse_algorithm(name: &str) -> Result<AlgorithmKind> {
-    AlgorithmKind::from_name(name).ok_or_else(|| {
-        let known: Vec<&str> = AlgorithmKind::ALL.iter().map(|k| k.name()).collect();
-        anyhow!("unknown algorithm '{name}' (known: {})", known.join(", "))
-    })
+    Ok(name.parse::<AlgorithmKind>()?)
 }
 
 /// Writes a text file, naming it on failure.

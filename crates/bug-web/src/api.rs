@@ -11,7 +11,6 @@ use bug_core::geom::distance;
 use serde::Serialize;
 
 use crate::app::BugApp;
-use crate::document::parse_algorithm;
 
 /// Map size in cells.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -115,7 +114,9 @@ impl BugApp {
     /// `bugsim.setAlgorithm(name)` with a CLI name; the message names the
     /// known ones on failure.
     pub fn api_set_algorithm(&mut self, name: &str) -> Result<(), String> {
-        let kind = parse_algorithm(name).map_err(|e| self.fail(e.to_string()))?;
+        let kind = name
+            .parse::<bug_core::params::AlgorithmKind>()
+            .map_err(|e| self.fail(e.to_string()))?;
         self.set_algorithm(kind);
         Ok(())
     }

@@ -12,6 +12,7 @@
 use base64::Engine as _;
 use bug_core::collision::body_collides;
 use bug_core::io::{load_image_map_bytes, map_to_png_bytes};
+use bug_core::params::UnknownAlgorithm;
 use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -137,14 +138,9 @@ pub enum ScenarioError {
     /// A newer version than this build reads.
     #[error("scenario version {0} is not supported (this build reads version 1)")]
     Version(u32),
-    /// No known algorithm has that name.
-    #[error("unknown algorithm '{name}' (known: {known})")]
-    Algorithm {
-        /// The name given.
-        name: String,
-        /// The names known.
-        known: String,
-    },
+    /// No known algorithm has that name (the message lists the known ones).
+    #[error(transparent)]
+    Algorithm(#[from] UnknownAlgorithm),
     /// The map part does not decode.
     #[error("scenario map: {0}")]
     Map(String),
@@ -198,23 +194,6 @@ pub struct ScenarioFile {
     /// Labelled marks.
     #[serde(default)]
     pub marks: Vec<Mark>,
-}
-
-/// The known algorithm names, comma separated.
-pub fn known_algorithms() -> String {
-    AlgorithmKind::ALL
-        .iter()
-        .map(|k| k.name())
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
-/// Parses an algorithm CLI name, with the CLI's message on failure.
-pub fn parse_algorithm(name: &str) -> Result<AlgorithmKind, ScenarioError> {
-    AlgorithmKind::from_name(name).ok_or_else(|| ScenarioError::Algorithm {
-        name: name.to_string(),
-        known: known_algorithms(),
-    })
 }
 
 impl Document {
@@ -276,7 +255,7 @@ impl Document {
         if file.version != SCENARIO_VERSION {
             return Err(ScenarioError::Version(file.version));
         }
-        let algorithm = parse_algorithm(&file.algorithm)?;
+        let algorithm: AlgorithmKind = file.algorithm.parse()?;
         let map = decode_map(&file.map)?;
         Ok(Self {
             map,

@@ -1,0 +1,238 @@
+//! What one row of the parameter table says: [`ParamSpec`], its
+//! [`ParamGroup`] and its valid [`Range`].
+
+use alloc::string::{String, ToString};
+
+use super::{ParamError, Params};
+
+/// The group a parameter is shown in (the GUI dialog's sections, the
+/// docs' tables), in display order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[non_exhaustive]
+pub enum ParamGroup {
+    /// Where the goal lies and when it counts as reached.
+    Scenario,
+    /// The car body (车身).
+    Car,
+    /// How the car moves: the step per cycle and its turning limit.
+    Motion,
+    /// The range sensor (传感器).
+    Sensor,
+    /// Polyline Bug's semicircle and rectangle antennae (触角).
+    PolylineAntennae,
+    /// Arc Bug's rectangular antennae.
+    ArcAntennae,
+    /// Arc Bug's tentacles (转弯路径预测).
+    Tentacles,
+    /// Thresholds of boundary following, open in the patent.
+    BoundaryFollowing,
+    /// When a run stops and how much of it is kept.
+    RunLimits,
+}
+
+impl ParamGroup {
+    /// Every group, in display order.
+    pub const ALL: &'static [ParamGroup] = &[
+        ParamGroup::Scenario,
+        ParamGroup::Car,
+        ParamGroup::Motion,
+        ParamGroup::Sensor,
+        ParamGroup::PolylineAntennae,
+        ParamGroup::ArcAntennae,
+        ParamGroup::Tentacles,
+        ParamGroup::BoundaryFollowing,
+        ParamGroup::RunLimits,
+    ];
+
+    /// The group's title, as a heading ("Polyline Bug antennae").
+    pub fn label(self) -> &'static str {
+        match self {
+            ParamGroup::Scenario => "Scenario",
+            ParamGroup::Car => "Car",
+            ParamGroup::Motion => "Motion",
+            ParamGroup::Sensor => "Sensor",
+            ParamGroup::PolylineAntennae => "Polyline Bug antennae",
+            ParamGroup::ArcAntennae => "Arc Bug antennae",
+            ParamGroup::Tentacles => "Arc Bug tentacles",
+            ParamGroup::BoundaryFollowing => "Boundary following",
+            ParamGroup::RunLimits => "Run limits",
+        }
+    }
+}
+
+/// The values one parameter may take on its own, checked by
+/// [`Params::validate`]. Rules between parameters (the antennae's nesting)
+/// are [`CROSS_RULES`](super::CROSS_RULES).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Range {
+    /// A finite number greater than 0.
+    Positive,
+    /// A finite number, 0 or more.
+    NonNegative,
+    /// An angle in (0, 360] degrees.
+    Degrees,
+    /// A number greater than 1 (ρ: radii must grow).
+    AboveOne,
+    /// Any whole number.
+    Whole,
+    /// A whole number, 1 or more.
+    AtLeastOne,
+    /// A whole number in 1..=64.
+    OneTo64,
+}
+
+/// The message of a value that is not above 0; the bounded ranges above 0
+/// check this first, so their messages stay those of a plain size.
+const GREATER_THAN_0: &str = "must be greater than 0";
+
+impl Range {
+    /// The range in symbols, as the docs and the dialog show it: `> 0`,
+    /// `(0, 360]`, `1..=64`.
+    pub fn text(self) -> &'static str {
+        match self {
+            Range::Positive => "> 0",
+            Range::NonNegative | Range::Whole => ">= 0",
+            Range::Degrees => "(0, 360]",
+            Range::AboveOne => "> 1",
+            Range::AtLeastOne => ">= 1",
+            Range::OneTo64 => "1..=64",
+        }
+    }
+
+    /// Checks `value` of parameter `field`: not finite is
+    /// [`ParamError::NotFinite`], outside the range is
+    /// [`ParamError::OutOfRange`] with the rule in words.
+    pub fn check(self, field: &'static str, value: f64) -> Result<(), ParamError> {
+        if !value.is_finite() {
+            return Err(ParamError::NotFinite { field, value });
+        }
+        let (ok, rule) = match self {
+            Range::Positive => (value > 0.0, GREATER_THAN_0),
+            Range::NonNegative => (value >= 0.0, "must not be negative"),
+            Range::Degrees if value <= 0.0 => (false, GREATER_THAN_0),
+            Range::Degrees => (value <= 360.0, "must lie in (0, 360] degrees"),
+            Range::AboveOne if value <= 0.0 => (false, GREATER_THAN_0),
+            Range::AboveOne => (value > 1.0, "must be greater than 1"),
+            Range::Whole => (true, ""),
+            Range::AtLeastOne => (value >= 1.0, "must be at least 1"),
+            Range::OneTo64 => ((1.0..=64.0).contains(&value), "must lie in 1..=64"),
+        };
+        if ok {
+            Ok(())
+        } else {
+            Err(ParamError::OutOfRange { field, value, rule })
+        }
+    }
+}
+
+/// How a row reads and writes its field of [`Params`]: the field's type
+/// decides how `--set` text parses.
+#[derive(Debug, Clone, Copy)]
+pub(super) enum Field {
+    /// A floating-point field, parsed as a number.
+    Real {
+        get: fn(&Params) -> f64,
+        set: fn(&mut Params, f64),
+    },
+    /// A `u64` field, parsed as a whole number.
+    Whole {
+        get: fn(&Params) -> u64,
+        set: fn(&mut Params, u64),
+    },
+    /// A `u32` field (a count), parsed as a whole number.
+    Count {
+        get: fn(&Params) -> u32,
+        set: fn(&mut Params, u32),
+    },
+}
+
+/// One parameter, written once: its key (the `--set` name and the
+/// TOML/JSON field), what a person calls it, where it is shown, its unit,
+/// its doc line, its default, its valid range and how to reach its field.
+/// The rows are [`PARAM_TABLE`](super::PARAM_TABLE).
+#[derive(Debug, Clone, Copy)]
+pub struct ParamSpec {
+    /// The key: `--set` name, TOML/JSON field (`car_length`).
+    pub key: &'static str,
+    /// The human label ("Car length").
+    pub label: &'static str,
+    /// The group it is shown in.
+    pub group: ParamGroup,
+    /// Its unit: `"cells"` (map units), `"°"`, `"cycles"`, or `""`.
+    pub unit: &'static str,
+    /// What it is, in one line.
+    pub doc: &'static str,
+    /// The values it may take on its own.
+    pub range: Range,
+    /// The patent's (or bugsim's) default.
+    pub(super) default: f64,
+    /// How to read and write it.
+    pub(super) field: Field,
+}
+
+impl ParamSpec {
+    /// Its value in `p`, as a number (whole numbers convert exactly up to 2⁵³).
+    pub fn get(&self, p: &Params) -> f64 {
+        match self.field {
+            Field::Real { get, .. } => get(p),
+            Field::Whole { get, .. } => get(p) as f64,
+            Field::Count { get, .. } => f64::from(get(p)),
+        }
+    }
+
+    /// Sets it in `p` from text, as `--set KEY=VALUE` does. The value is
+    /// parsed, not validated: call [`Params::validate`].
+    pub fn set_text(&self, p: &mut Params, text: &str) -> Result<(), ParamError> {
+        let bad = |kind| ParamError::BadValue {
+            field: self.key,
+            text: text.to_string(),
+            kind,
+        };
+        let trimmed = text.trim();
+        match self.field {
+            Field::Real { set, .. } => set(p, trimmed.parse().map_err(|_| bad("number"))?),
+            Field::Whole { set, .. } => set(p, trimmed.parse().map_err(|_| bad("whole number"))?),
+            Field::Count { set, .. } => {
+                let n: u64 = trimmed.parse().map_err(|_| bad("whole number"))?;
+                // Too large for a `u32`: reported as its range reports it
+                // (every count's range ends far below `u32::MAX`).
+                let count = u32::try_from(n).or_else(|_| self.check(n as f64).map(|()| u32::MAX))?;
+                set(p, count);
+            }
+        }
+        Ok(())
+    }
+
+    /// Its default, as a number.
+    pub fn default_value(&self) -> f64 {
+        self.default
+    }
+
+    /// Whether it takes whole numbers only (counts, seeds, limits).
+    pub fn is_whole(&self) -> bool {
+        !matches!(self.field, Field::Real { .. })
+    }
+
+    /// Its valid range in symbols (`> 0`, `1..=64`); see [`Range::text`].
+    pub fn range_text(&self) -> String {
+        self.range.text().to_string()
+    }
+
+    /// Checks `value` against its own range (not the rules between
+    /// parameters).
+    pub fn check(&self, value: f64) -> Result<(), ParamError> {
+        self.range.check(self.key, value)
+    }
+
+    /// Writes its default into `p` (used by `Params::default`).
+    pub(super) fn write_default(&self, p: &mut Params) {
+        // The defaults are small whole numbers where the field is whole,
+        // so these casts are exact (the table's tests check each one).
+        match self.field {
+            Field::Real { set, .. } => set(p, self.default),
+            Field::Whole { set, .. } => set(p, self.default as u64),
+            Field::Count { set, .. } => set(p, self.default as u32),
+        }
+    }
+}
