@@ -7,7 +7,8 @@ use super::{PARAM_TABLE, ParamError, Params};
 /// A rule between parameters: what it says, and its check.
 #[derive(Debug, Clone, Copy)]
 pub struct CrossRule {
-    /// The rule in one line, as the docs list it.
+    /// The rule in one line, as the docs list it: the formula in backticks,
+    /// then why.
     pub doc: &'static str,
     /// The check; the error names the parameters and their values.
     pub check: fn(&Params) -> Result<(), ParamError>,
@@ -21,7 +22,7 @@ pub struct CrossRule {
 /// enough that a contact is seen before the body reaches the obstacle.
 pub const CROSS_RULES: &[CrossRule] = &[
     CrossRule {
-        doc: "sensor_resolution_deg <= fov_deg, and fov_deg / sensor_resolution_deg <= 7200 rays",
+        doc: "`sensor_resolution_deg <= fov_deg` and `fov_deg / sensor_resolution_deg <= 7200`: the angle between rays fits the field of view, at most 7200 rays",
         check: |p| {
             rule(
                 "sensor_resolution_deg",
@@ -32,7 +33,7 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "tentacle_spacing <= tentacle_length",
+        doc: "`tentacle_spacing <= tentacle_length`: at least one sample point along each tentacle",
         check: |p| {
             rule(
                 "tentacle_spacing",
@@ -43,7 +44,7 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "car_length / 2 < small_arc_radius < large_arc_radius < rect_length",
+        doc: "`car_length / 2 < small_arc_radius < large_arc_radius < rect_length`: the antennae nest outward from the body front",
         check: |p| {
             nested(
                 "car_length / 2",
@@ -61,7 +62,7 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "rect_width >= 2 · large_arc_radius (the rectangle contains both arcs)",
+        doc: "`rect_width >= 2 · large_arc_radius`: the rectangle contains both arcs",
         check: |p| {
             rule(
                 "rect_width",
@@ -72,11 +73,11 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "rect_length < sensor_range",
+        doc: "`rect_length < sensor_range`: the sensor sees the whole antenna",
         check: |p| within_sensor("rect_length", p.rect_length, p),
     },
     CrossRule {
-        doc: "car_width < small_rect_width < large_rect_width",
+        doc: "`car_width < small_rect_width < large_rect_width`: arc Bug's rectangles nest outward from the body",
         check: |p| {
             nested("car_width", p.car_width, "small_rect_width", p.small_rect_width)?;
             nested(
@@ -88,7 +89,7 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "car_length / 2 < rect_antenna_length < sensor_range",
+        doc: "`car_length / 2 < rect_antenna_length < sensor_range`: they reach past the body front and stay in sight",
         check: |p| {
             nested(
                 "car_length / 2",
@@ -100,8 +101,8 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "step < small_arc_radius - car_length / 2 and step < car_width / 2 \
-              (one step cannot cross the gap between the body front and Dscs)",
+        doc: "`step < small_arc_radius - car_length / 2` and `step < car_width / 2`: \
+              a contact is seen before one step carries the body onto it",
         check: |p| {
             rule(
                 "step",
