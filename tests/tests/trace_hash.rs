@@ -61,7 +61,7 @@ impl Fnv {
 fn run_hash(scenario: Scenario) -> String {
     let mut sim = Simulation::new(scenario).expect("valid scenario");
     let mut h = Fnv::new();
-    let mut pose_and_mode = |sim: &Simulation, h: &mut Fnv| {
+    let pose_and_mode = |sim: &Simulation, h: &mut Fnv| {
         let p = sim.pose();
         h.f64(p.x);
         h.f64(p.y);
