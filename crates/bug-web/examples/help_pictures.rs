@@ -6,8 +6,8 @@
 //! those views show.
 
 use bug_core::prelude::*;
-use bug_web::BugApp;
 use bug_web::sizing::SizingKind;
+use bug_web::{Action, BugApp};
 
 type Harness = egui_kittest::Harness<'static, BugApp>;
 
@@ -31,38 +31,47 @@ fn rendering_harness(app: BugApp) -> Harness {
     h
 }
 
-fn finished(kind: AlgorithmKind) -> BugApp {
+/// A fresh window after `actions`, in order.
+fn after(actions: Vec<Action>) -> Result<BugApp, String> {
     let mut app = BugApp::default();
-    app.doc.algorithm = kind;
-    let doc = app.doc.clone();
-    let _ = app.runner.finish(&doc);
-    app
+    for action in actions {
+        app.apply(action)?;
+    }
+    Ok(app)
+}
+
+fn finished(kind: AlgorithmKind) -> Result<BugApp, String> {
+    after(vec![Action::SetAlgorithm(kind), Action::RunToEnd])
 }
 
 fn main() -> Result<(), String> {
     save(&mut rendering_harness(BugApp::default()), "window.png")?;
     save(
-        &mut rendering_harness(finished(AlgorithmKind::PolylineBug)),
+        &mut rendering_harness(finished(AlgorithmKind::PolylineBug)?),
         "polyline-run.png",
     )?;
-    save(&mut rendering_harness(finished(AlgorithmKind::ArcBug)), "arc-run.png")?;
-
-    let mut app = BugApp::default();
-    app.params_dialog.open(&Params::default());
-    save(&mut rendering_harness(app), "parameters.png")?;
+    save(&mut rendering_harness(finished(AlgorithmKind::ArcBug)?), "arc-run.png")?;
+    save(
+        &mut rendering_harness(after(vec![Action::OpenParams])?),
+        "parameters.png",
+    )?;
 
     // Arc Bug sizing after two guided clicks, the pointer on the third.
-    let mut app = BugApp::default();
-    app.settings.view.zoom = 3.0;
-    app.settings.view.pan = [-200.0, 0.0];
-    app.sizing.begin(SizingKind::Arc);
-    app.sizing.click(Point::new(15.0, 12.0));
-    app.sizing.click(Point::new(65.0, 16.0));
+    let view = bug_web::view::ViewSettings {
+        zoom: 3.0,
+        pan: [-200.0, 0.0],
+        ..Default::default()
+    };
+    let app = after(vec![
+        Action::SetView(view),
+        Action::BeginSizing(SizingKind::Arc),
+        Action::SizingClick(Point::new(15.0, 12.0)),
+        Action::SizingClick(Point::new(65.0, 16.0)),
+    ])?;
     let mut h = rendering_harness(app);
     let at = h
         .state()
-        .view_cache
-        .transform
+        .view_transform()
         .ok_or("the display was not shown")?
         .to_screen(Point::new(160.0, 181.0));
     h.hover_at(at);

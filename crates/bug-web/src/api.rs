@@ -4,12 +4,13 @@
 //! Entry points: [`ApiState`] (`bugsim.state()`), [`BugApp::api_state`],
 //! [`BugApp::api_set_algorithm`]. `bugsim.scenario()` is
 //! `Document::to_json`, `bugsim.loadScenario(json)` is
-//! `BugApp::open_scenario_text`, and `start()`, `stop()`, `reset()` are the
-//! Run menu's actions (`web.rs` wires them to JavaScript).
+//! `Action::LoadScenario`, and `start()`, `stop()`, `reset()` are the Run
+//! menu's actions, applied at once (`web.rs` wires them to JavaScript).
 
 use bug_core::geom::distance;
 use serde::Serialize;
 
+use crate::action::Action;
 use crate::app::BugApp;
 use crate::document::parse_algorithm;
 
@@ -62,11 +63,12 @@ pub struct ApiState {
 impl BugApp {
     /// The state `bugsim.state()` returns.
     pub fn api_state(&self) -> ApiState {
+        let doc = self.doc();
         let map = MapSize {
-            width: self.doc.map.width(),
-            height: self.doc.map.height(),
+            width: doc.map.width(),
+            height: doc.map.height(),
         };
-        let (steps, path_length, mode, outcome, pose, hits, leaves) = match self.runner.sim() {
+        let (steps, path_length, mode, outcome, pose, hits, leaves) = match self.runner().sim() {
             Some(sim) => {
                 let r = sim.report();
                 (
@@ -80,30 +82,30 @@ impl BugApp {
                 )
             }
             None => {
-                let s = self.doc.start;
+                let s = doc.start;
                 (0, 0.0, "idle".to_string(), None, [s.x, s.y, s.theta_deg], 0, 0)
             }
         };
         let here = bug_core::geom::Point::new(pose[0], pose[1]);
         ApiState {
-            algorithm: self.doc.algorithm.name().to_string(),
+            algorithm: doc.algorithm.name().to_string(),
             algorithms: bug_core::prelude::AlgorithmKind::ALL
                 .iter()
                 .map(|k| k.name().to_string())
                 .collect(),
-            running: self.runner.is_running(),
+            running: self.runner().is_running(),
             steps,
             path_length,
             mode,
             outcome,
             map,
             pose,
-            distance_to_goal: distance(here, self.doc.goal),
+            distance_to_goal: distance(here, doc.goal),
             hits,
             leaves,
-            error: self.notices.last_error().map(str::to_string),
-            frame_overhead_ms: self.runner.frame_overhead().map(|d| d.as_secs_f64() * 1e3),
-            step_budget_ms: self.runner.budget().as_secs_f64() * 1e3,
+            error: self.notices().last_error().map(str::to_string),
+            frame_overhead_ms: self.runner().frame_overhead().map(|d| d.as_secs_f64() * 1e3),
+            step_budget_ms: self.runner().budget().as_secs_f64() * 1e3,
         }
     }
 
@@ -116,7 +118,6 @@ impl BugApp {
     /// known ones on failure.
     pub fn api_set_algorithm(&mut self, name: &str) -> Result<(), String> {
         let kind = parse_algorithm(name).map_err(|e| self.fail(e.to_string()))?;
-        self.set_algorithm(kind);
-        Ok(())
+        self.apply(Action::SetAlgorithm(kind))
     }
 }

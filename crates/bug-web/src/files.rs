@@ -153,6 +153,11 @@ impl Files {
         }
     }
 
+    /// The egui context, once a frame has been shown.
+    pub fn context(&self) -> Option<&egui::Context> {
+        self.ctx.as_ref()
+    }
+
     /// Asks for a repaint (after a change from outside a frame).
     pub fn request_repaint(&self) {
         if let Some(ctx) = &self.ctx {

@@ -3,12 +3,11 @@
 //! URL fragment per page (`#help/<page-id>`).
 //!
 //! Entry points: [`PAGES`] (every page, compiled in from `help/*.md`),
-//! [`SECTIONS`], [`HelpBrowser`], [`show`]. Pictures are `help/img/*.png`,
+//! [`SECTIONS`], [`HelpBrowser`] (its `show` draws the window). Pictures are `help/img/*.png`,
 //! compiled in too, so the help works offline and in the native build.
 
 use std::collections::HashMap;
 
-use crate::app::BugApp;
 use crate::files::Files;
 use crate::markdown;
 
@@ -102,9 +101,9 @@ pub fn link_page(target: &str) -> Option<&'static str> {
 #[derive(Default)]
 pub struct HelpBrowser {
     /// Whether the window is shown.
-    pub open: bool,
+    open: bool,
     /// The page shown.
-    pub page: String,
+    page: String,
     back: Vec<String>,
     forward: Vec<String>,
     last_hash: Option<String>,
@@ -113,6 +112,16 @@ pub struct HelpBrowser {
 }
 
 impl HelpBrowser {
+    /// Whether the window is shown.
+    pub fn is_open(&self) -> bool {
+        self.open
+    }
+
+    /// The id of the page shown.
+    pub fn page(&self) -> &str {
+        &self.page
+    }
+
     /// Opens the help on page `id` (unknown ids open the contents).
     pub fn open_page(&mut self, id: &str) {
         let id = page(id).map_or(CONTENTS, |p| p.id);
@@ -226,64 +235,67 @@ fn contents_tree(help: &mut HelpBrowser, ui: &mut egui::Ui) {
     }
 }
 
-/// Shows the help window when open.
-pub fn show(app: &mut BugApp, ctx: &egui::Context) {
-    let help = &mut app.help;
-    if !help.open {
-        return;
-    }
-    let mut open = true;
-    let mut clicked = None;
-    let title = page(&help.page).map_or("Help", |p| p.title);
-    egui::Window::new("bugsim help")
-        .open(&mut open)
-        .default_size([820.0, 560.0])
-        .default_pos([160.0, 96.0])
-        .resizable(true)
-        .show(ctx, |ui| {
-            ui.horizontal(|ui| {
-                if ui
-                    .add_enabled(!help.back.is_empty(), egui::Button::new("Back"))
-                    .clicked()
-                {
-                    help.back();
-                }
-                if ui
-                    .add_enabled(!help.forward.is_empty(), egui::Button::new("Forward"))
-                    .clicked()
-                {
-                    help.forward();
-                }
-                ui.separator();
-                ui.strong(title);
-                ui.weak(format!("#help/{}", help.page));
-            });
-            ui.separator();
-            egui::Panel::left("help_contents")
-                .resizable(true)
-                .default_size(210.0)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical()
-                        .id_salt("help_tree")
-                        .show(ui, |ui| contents_tree(help, ui));
-                });
-            egui::CentralPanel::default_margins().show(ui, |ui| {
-                egui::ScrollArea::vertical().id_salt("help_page").show(ui, |ui| {
-                    let text = page(&help.page).map_or("", |p| p.text);
-                    let blocks = markdown::parse_blocks(text);
-                    let ctx = ui.ctx().clone();
-                    clicked = markdown::show(ui, &blocks, |_, path| help.texture(&ctx, path));
-                });
-            });
-        });
-    if let Some(target) = clicked {
-        match link_page(&target) {
-            Some(id) => app.help.open_page(id),
-            None => ctx.open_url(egui::OpenUrl::new_tab(target)),
+impl HelpBrowser {
+    /// Shows the help window when open; a link to a page opens it, any
+    /// other link opens in a new browser tab.
+    pub fn show(&mut self, ctx: &egui::Context) {
+        let help = self;
+        if !help.open {
+            return;
         }
-    }
-    if !open {
-        app.help.close();
+        let mut open = true;
+        let mut clicked = None;
+        let title = page(&help.page).map_or("Help", |p| p.title);
+        egui::Window::new("bugsim help")
+            .open(&mut open)
+            .default_size([820.0, 560.0])
+            .default_pos([160.0, 96.0])
+            .resizable(true)
+            .show(ctx, |ui| {
+                ui.horizontal(|ui| {
+                    if ui
+                        .add_enabled(!help.back.is_empty(), egui::Button::new("Back"))
+                        .clicked()
+                    {
+                        help.back();
+                    }
+                    if ui
+                        .add_enabled(!help.forward.is_empty(), egui::Button::new("Forward"))
+                        .clicked()
+                    {
+                        help.forward();
+                    }
+                    ui.separator();
+                    ui.strong(title);
+                    ui.weak(format!("#help/{}", help.page));
+                });
+                ui.separator();
+                egui::Panel::left("help_contents")
+                    .resizable(true)
+                    .default_size(210.0)
+                    .show(ui, |ui| {
+                        egui::ScrollArea::vertical()
+                            .id_salt("help_tree")
+                            .show(ui, |ui| contents_tree(help, ui));
+                    });
+                egui::CentralPanel::default_margins().show(ui, |ui| {
+                    egui::ScrollArea::vertical().id_salt("help_page").show(ui, |ui| {
+                        let text = page(&help.page).map_or("", |p| p.text);
+                        let blocks = markdown::parse_blocks(text);
+                        let ctx = ui.ctx().clone();
+                        clicked = markdown::show(ui, &blocks, |_, path| help.texture(&ctx, path));
+                    });
+                });
+            });
+        if let Some(target) = clicked {
+            match link_page(&target) {
+                Some(id) => help.open_page(id),
+                None => ctx.open_url(egui::OpenUrl::new_tab(target)),
+            }
+        }
+        if !open {
+            help.close();
+        }
     }
 }
 

@@ -1,11 +1,12 @@
 //! The legend (图例): what each symbol on the display means, always shown
 //! beside it, plus the car's parts and the current start, goal and marks.
 //!
-//! Entry point: [`legend`].
+//! Entry point: [`legend`]. Removing a mark is an action.
 
 use egui::{Sense, Stroke, vec2};
 
-use crate::app::BugApp;
+use crate::action::{Action, Actions};
+use crate::document::Document;
 use crate::markers::{self, Symbol};
 
 fn line_entry(ui: &mut egui::Ui, color: egui::Color32, width: f32, label: &str) {
@@ -23,7 +24,7 @@ fn line_entry(ui: &mut egui::Ui, color: egui::Color32, width: f32, label: &str) 
 }
 
 /// Shows the legend panel.
-pub fn legend(app: &mut BugApp, ui: &mut egui::Ui) {
+pub fn legend(d: &Document, ui: &mut egui::Ui, out: &mut Actions) {
     ui.heading("Legend");
     for symbol in Symbol::ALL {
         ui.horizontal(|ui| {
@@ -44,7 +45,6 @@ pub fn legend(app: &mut BugApp, ui: &mut egui::Ui) {
     line_entry(ui, markers::TENTACLE, 2.5, "Tentacle ahead");
     line_entry(ui, markers::SCAN_POINT, 1.0, "Sensor ray / hit");
     ui.separator();
-    let d = &app.doc;
     egui::Grid::new("legend_values").num_columns(2).show(ui, |ui| {
         ui.label("S");
         ui.label(format!(
@@ -62,17 +62,12 @@ pub fn legend(app: &mut BugApp, ui: &mut egui::Ui) {
     if !d.marks.is_empty() {
         ui.separator();
         ui.label("Marks");
-        let mut remove = None;
         for (i, m) in d.marks.iter().enumerate() {
             ui.horizontal(|ui| {
                 ui.label(format!("{} ({:.0}, {:.0})", m.label, m.x, m.y));
-                if ui.small_button("×").on_hover_text("Remove this mark").clicked() {
-                    remove = Some(i);
-                }
+                let remove = ui.small_button("×").on_hover_text("Remove this mark").clicked();
+                out.push_if(remove, Action::RemoveMark(i));
             });
-        }
-        if let Some(i) = remove {
-            app.remove_mark(i);
         }
     }
 }

@@ -5,7 +5,9 @@
 //! plus a status bar and a help browser. It holds no engine logic: maps,
 //! parameters, validation and the simulation all come from `bug-core`.
 //!
-//! Entry points: [`BugApp`] (the `eframe::App`), [`Document`] (the scenario
+//! Entry points: [`BugApp`] (the `eframe::App`), [`Action`] (everything the
+//! menus, tool bar, keyboard, mouse and JavaScript API ask of it, applied by
+//! `BugApp::apply`), [`Document`] (the scenario
 //! file: map, start, goal, algorithm, parameters, marks), [`sizing`] (the
 //! patent's mouse-sizing formulas) and [`api`] (the state and commands behind
 //! the `window.bugsim` JavaScript API). Natively `main.rs` opens a window; on
@@ -14,8 +16,10 @@
 
 extern crate alloc;
 
+pub mod action;
 pub mod api;
 pub mod app;
+pub mod dialogs;
 pub mod document;
 pub mod files;
 pub mod help;
@@ -26,6 +30,7 @@ pub mod markers;
 pub mod menu;
 pub mod notice;
 pub mod params_dialog;
+pub mod placement;
 pub mod run;
 pub mod sizing;
 pub mod sizing_window;
@@ -39,5 +44,6 @@ pub mod native;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 
+pub use action::Action;
 pub use app::BugApp;
 pub use document::{Document, Mark};

@@ -1,12 +1,13 @@
 //! The menu bar (File, Run, View, Help) and the keyboard shortcuts.
 //!
-//! Entry points: [`menu_bar`], [`shortcuts`]. Every entry calls one of the
-//! actions on `BugApp`, the same ones the tool bar and the JavaScript API use.
+//! Entry points: [`menu_bar`], [`shortcuts`]. Every entry pushes an
+//! [`Action`], the same ones the tool bar and the JavaScript API use.
 
 use bug_core::prelude::*;
 use egui::{Key, KeyboardShortcut, Modifiers};
 
-use crate::app::{BugApp, NewMapDialog};
+use crate::action::{Action, Actions, Export, MapEdit};
+use crate::app::BugApp;
 use crate::files::FileKind;
 use crate::sizing::SizingKind;
 use crate::tools::Tool;
@@ -20,49 +21,33 @@ pub const SAVE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key
 /// Ctrl+O: open scenario.
 pub const OPEN: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::O);
 
-/// Handles the keyboard shortcuts (not while typing into a text field).
-pub fn shortcuts(app: &mut BugApp, ctx: &egui::Context) {
-    if ctx.input_mut(|i| i.consume_shortcut(&UNDO)) {
-        app.undo();
-    }
-    if ctx.input_mut(|i| i.consume_shortcut(&REDO)) {
-        app.redo();
-    }
-    if ctx.input_mut(|i| i.consume_shortcut(&SAVE)) {
-        app.save_scenario();
-    }
-    if ctx.input_mut(|i| i.consume_shortcut(&OPEN)) {
-        app.files.open(FileKind::Scenario);
+/// The keyboard shortcuts pressed this frame, as actions (the single
+/// keys not while typing into a text field).
+pub fn shortcuts(app: &BugApp, ctx: &egui::Context, out: &mut Actions) {
+    for (shortcut, action) in [
+        (UNDO, Action::Undo),
+        (REDO, Action::Redo),
+        (SAVE, Action::Save(Export::Scenario)),
+        (OPEN, Action::PickFile(FileKind::Scenario)),
+    ] {
+        out.push_if(ctx.input_mut(|i| i.consume_shortcut(&shortcut)), action);
     }
     if ctx.egui_wants_keyboard_input() {
         return;
     }
     let pressed = |k: Key| ctx.input(|i| i.key_pressed(k) && i.modifiers.is_none());
-    if pressed(Key::Space) {
-        if app.runner.is_running() {
-            app.stop();
-        } else {
-            let _ = app.start();
-        }
-    }
-    if pressed(Key::Period) {
-        let _ = app.step();
-    }
-    if pressed(Key::R) {
-        app.reset();
-    }
-    if pressed(Key::Plus) || pressed(Key::Equals) {
-        app.settings.view.zoom_by(1.25);
-    }
-    if pressed(Key::Minus) {
-        app.settings.view.zoom_by(0.8);
-    }
-    if pressed(Key::F) {
-        app.settings.view.fit();
-    }
-    if pressed(Key::F1) {
-        app.help.open_page(crate::help::CONTENTS);
-    }
+    let start_stop = if app.runner().is_running() {
+        Action::Stop
+    } else {
+        Action::Start
+    };
+    out.push_if(pressed(Key::Space), start_stop);
+    out.push_if(pressed(Key::Period), Action::Step);
+    out.push_if(pressed(Key::R), Action::Reset);
+    out.push_if(pressed(Key::Plus) || pressed(Key::Equals), Action::ZoomIn);
+    out.push_if(pressed(Key::Minus), Action::ZoomOut);
+    out.push_if(pressed(Key::F), Action::FitView);
+    out.push_if(pressed(Key::F1), Action::OpenHelp(crate::help::CONTENTS.to_string()));
     for (key, tool) in [
         (Key::H, Tool::Pan),
         (Key::B, Tool::Brush),
@@ -73,9 +58,7 @@ pub fn shortcuts(app: &mut BugApp, ctx: &egui::Context) {
         (Key::T, Tool::Goal),
         (Key::M, Tool::Mark),
     ] {
-        if pressed(key) {
-            app.settings.tool = tool;
-        }
+        out.push_if(pressed(key), Action::SelectTool(tool));
     }
 }
 
@@ -88,180 +71,119 @@ fn key_button(ui: &mut egui::Ui, label: &str, key: &str) -> egui::Response {
     ui.add(egui::Button::new(label).shortcut_text(key))
 }
 
+/// A radio entry that selects `tool`.
+fn tool_radio(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions, tool: Tool, label: &str) {
+    let clicked = ui.radio(app.settings().tool == tool, label).clicked();
+    out.push_if(clicked, Action::SelectTool(tool));
+}
+
 /// Shows the menu bar.
-pub fn menu_bar(app: &mut BugApp, ui: &mut egui::Ui) {
+pub fn menu_bar(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     egui::MenuBar::new().ui(ui, |ui| {
-        ui.menu_button("File", |ui| file_menu(app, ui));
-        ui.menu_button("Run", |ui| run_menu(app, ui));
-        ui.menu_button("View", |ui| view_menu(app, ui));
-        ui.menu_button("Help", |ui| help_menu(app, ui));
+        ui.menu_button("File", |ui| file_menu(ui, out));
+        ui.menu_button("Run", |ui| run_menu(app, ui, out));
+        ui.menu_button("View", |ui| view_menu(app, ui, out));
+        ui.menu_button("Help", |ui| help_menu(ui, out));
     });
 }
 
-fn file_menu(app: &mut BugApp, ui: &mut egui::Ui) {
-    if ui.button("New map…").clicked() {
-        app.new_map = Some(NewMapDialog::default());
-    }
-    if ui.button("Open map…").clicked() {
-        app.files.open(FileKind::Map);
-    }
-    if ui.button("Save map (PNG)").clicked() {
-        app.save_map();
-    }
+fn file_menu(ui: &mut egui::Ui, out: &mut Actions) {
+    out.push_if(ui.button("New map…").clicked(), Action::OpenNewMap);
+    out.push_if(ui.button("Open map…").clicked(), Action::PickFile(FileKind::Map));
+    out.push_if(ui.button("Save map (PNG)").clicked(), Action::Save(Export::Map));
     ui.separator();
-    if shortcut_button(ui, "Open scenario…", &OPEN).clicked() {
-        app.files.open(FileKind::Scenario);
-    }
-    if shortcut_button(ui, "Save scenario", &SAVE).clicked() {
-        app.save_scenario();
-    }
+    out.push_if(
+        shortcut_button(ui, "Open scenario…", &OPEN).clicked(),
+        Action::PickFile(FileKind::Scenario),
+    );
+    out.push_if(
+        shortcut_button(ui, "Save scenario", &SAVE).clicked(),
+        Action::Save(Export::Scenario),
+    );
     ui.separator();
-    if ui.button("Export picture (PNG)").clicked() {
-        app.export_picture(ui.ctx());
-    }
-    if ui.button("Export run report (JSON)").clicked() {
-        app.export_report();
-    }
-    if ui.button("Export run trace (CSV)").clicked() {
-        app.export_trace();
-    }
-    if ui.button("Print…").clicked() {
-        app.print(ui.ctx());
-    }
+    out.push_if(
+        ui.button("Export picture (PNG)").clicked(),
+        Action::Save(Export::Picture),
+    );
+    out.push_if(
+        ui.button("Export run report (JSON)").clicked(),
+        Action::Save(Export::Report),
+    );
+    out.push_if(
+        ui.button("Export run trace (CSV)").clicked(),
+        Action::Save(Export::Trace),
+    );
+    out.push_if(ui.button("Print…").clicked(), Action::Print);
 }
 
-fn run_menu(app: &mut BugApp, ui: &mut egui::Ui) {
+fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     ui.menu_button("Algorithm", |ui| {
         for &kind in AlgorithmKind::ALL {
-            if ui.radio(app.doc.algorithm == kind, kind.name()).clicked() {
-                app.set_algorithm(kind);
-            }
+            let clicked = ui.radio(app.doc().algorithm == kind, kind.name()).clicked();
+            out.push_if(clicked, Action::SetAlgorithm(kind));
         }
     });
-    if ui.button("Parameters…").clicked() {
-        app.params_dialog.open(&app.doc.params);
-    }
+    out.push_if(ui.button("Parameters…").clicked(), Action::OpenParams);
     ui.menu_button("Size car and antennae with the mouse", |ui| {
         for kind in [SizingKind::Polyline, SizingKind::Arc] {
-            if ui.button(format!("{}…", kind.label())).clicked() {
-                app.sizing.begin(kind);
-            }
+            let clicked = ui.button(format!("{}…", kind.label())).clicked();
+            out.push_if(clicked, Action::BeginSizing(kind));
         }
     });
-    if ui.button("Import map…").clicked() {
-        app.files.open(FileKind::Map);
-    }
+    out.push_if(ui.button("Import map…").clicked(), Action::PickFile(FileKind::Map));
     ui.menu_button("Map drawing", |ui| {
         for tool in [Tool::Brush, Tool::Eraser, Tool::Rectangle, Tool::Polyline] {
-            if ui.radio(app.settings.tool == tool, tool.label()).clicked() {
-                app.settings.tool = tool;
-            }
+            tool_radio(app, ui, out, tool, tool.label());
         }
         ui.separator();
-        if ui.button("Clear map").clicked() {
-            app.clear_map();
-        }
-        if ui
-            .add_enabled(
-                app.history.can_undo(),
-                egui::Button::new("Undo map edit").shortcut_text(ui.ctx().format_shortcut(&UNDO)),
-            )
-            .clicked()
-        {
-            app.undo();
-        }
-        if ui
-            .add_enabled(
-                app.history.can_redo(),
-                egui::Button::new("Redo map edit").shortcut_text(ui.ctx().format_shortcut(&REDO)),
-            )
-            .clicked()
-        {
-            app.redo();
-        }
+        out.push_if(ui.button("Clear map").clicked(), Action::EditMap(MapEdit::Clear));
+        let undo = egui::Button::new("Undo map edit").shortcut_text(ui.ctx().format_shortcut(&UNDO));
+        out.push_if(ui.add_enabled(app.history().can_undo(), undo).clicked(), Action::Undo);
+        let redo = egui::Button::new("Redo map edit").shortcut_text(ui.ctx().format_shortcut(&REDO));
+        out.push_if(ui.add_enabled(app.history().can_redo(), redo).clicked(), Action::Redo);
     });
     ui.menu_button("Start and goal", |ui| {
-        if ui
-            .radio(
-                app.settings.tool == Tool::Start,
-                "Place start (click, drag for heading)",
-            )
-            .clicked()
-        {
-            app.settings.tool = Tool::Start;
-        }
-        if ui
-            .radio(app.settings.tool == Tool::Goal, "Place goal (click)")
-            .clicked()
-        {
-            app.settings.tool = Tool::Goal;
-        }
-        if ui.button("Goal from walk distance").clicked() {
-            let _ = app.goal_from_walk();
-        }
+        tool_radio(app, ui, out, Tool::Start, "Place start (click, drag for heading)");
+        tool_radio(app, ui, out, Tool::Goal, "Place goal (click)");
+        out.push_if(ui.button("Goal from walk distance").clicked(), Action::GoalFromWalk);
     });
     ui.separator();
-    if key_button(ui, "Start run", "Space").clicked() {
-        let _ = app.start();
-    }
-    if key_button(ui, "Stop (pause)", "Space").clicked() {
-        app.stop();
-    }
-    if key_button(ui, "Step one cycle", ".").clicked() {
-        let _ = app.step();
-    }
-    if key_button(ui, "Reset to start", "R").clicked() {
-        app.reset();
-    }
+    out.push_if(key_button(ui, "Start run", "Space").clicked(), Action::Start);
+    out.push_if(key_button(ui, "Stop (pause)", "Space").clicked(), Action::Stop);
+    out.push_if(key_button(ui, "Step one cycle", ".").clicked(), Action::Step);
+    out.push_if(key_button(ui, "Reset to start", "R").clicked(), Action::Reset);
 }
 
-fn view_menu(app: &mut BugApp, ui: &mut egui::Ui) {
-    let v = &mut app.settings.view;
-    if key_button(ui, "Zoom in", "+").clicked() {
-        v.zoom_by(1.25);
-    }
-    if key_button(ui, "Zoom out", "-").clicked() {
-        v.zoom_by(0.8);
-    }
-    if key_button(ui, "Fit map", "F").clicked() {
-        v.fit();
-    }
-    if ui.button("Rotate view left 15°").clicked() {
-        v.rotate_by(15.0);
-    }
-    if ui.button("Rotate view right 15°").clicked() {
-        v.rotate_by(-15.0);
-    }
-    if ui
-        .radio(app.settings.tool == Tool::Pan, "Pan tool (drag the map)")
-        .clicked()
-    {
-        app.settings.tool = Tool::Pan;
-    }
-    if ui
-        .radio(app.settings.tool == Tool::Rotate, "Rotate tool (drag sideways)")
-        .clicked()
-    {
-        app.settings.tool = Tool::Rotate;
-    }
+fn view_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
+    out.push_if(key_button(ui, "Zoom in", "+").clicked(), Action::ZoomIn);
+    out.push_if(key_button(ui, "Zoom out", "-").clicked(), Action::ZoomOut);
+    out.push_if(key_button(ui, "Fit map", "F").clicked(), Action::FitView);
+    out.push_if(ui.button("Rotate view left 15°").clicked(), Action::RotateView(15.0));
+    out.push_if(ui.button("Rotate view right 15°").clicked(), Action::RotateView(-15.0));
+    tool_radio(app, ui, out, Tool::Pan, "Pan tool (drag the map)");
+    tool_radio(app, ui, out, Tool::Rotate, "Rotate tool (drag sideways)");
     ui.separator();
-    let v = &mut app.settings.view;
+    // The switches edit a copy; a changed copy is sent as one action.
+    let mut v = app.settings().view.clone();
     ui.checkbox(&mut v.show_rays, "Sensor rays");
     ui.checkbox(&mut v.show_antennae, "Antennae");
     ui.checkbox(&mut v.show_tentacle, "Tentacles");
     ui.checkbox(&mut v.show_trail, "Trail");
     ui.checkbox(&mut v.show_marks, "Marks");
-    ui.checkbox(&mut app.settings.show_legend, "Legend");
+    if v != app.settings().view {
+        out.push(Action::SetView(v));
+    }
+    let mut legend = app.settings().show_legend;
+    if ui.checkbox(&mut legend, "Legend").changed() {
+        out.push(Action::ShowLegend(legend));
+    }
 }
 
-fn help_menu(app: &mut BugApp, ui: &mut egui::Ui) {
-    if key_button(ui, "Help contents", "F1").clicked() {
-        app.help.open_page(crate::help::CONTENTS);
-    }
+fn help_menu(ui: &mut egui::Ui, out: &mut Actions) {
+    let contents = key_button(ui, "Help contents", "F1").clicked();
+    out.push_if(contents, Action::OpenHelp(crate::help::CONTENTS.to_string()));
     ui.separator();
     for (id, title) in crate::help::SECTIONS {
-        if ui.button(*title).clicked() {
-            app.help.open_page(id);
-        }
+        out.push_if(ui.button(*title).clicked(), Action::OpenHelp((*id).to_string()));
     }
 }

@@ -1,7 +1,8 @@
 //! Run → Parameters…: every parameter of `bug_core::params::Params` in one
 //! dialog, checked field by field with the core's own rules and messages.
 //!
-//! Entry points: [`ParamsDialog`], [`show`], [`GROUPS`]. On opening, each
+//! Entry points: [`ParamsDialog`] (its `show` hands back the parameters to
+//! put in force), [`GROUPS`]. On opening, each
 //! field shows the value in force (the patent defaults on a fresh window).
 //! Apply takes the fields in order: a field is accepted only if
 //! `Params::set` parses it and `Params::validate` accepts the parameters
@@ -10,8 +11,6 @@
 
 use bug_core::params::PARAM_NAMES;
 use bug_core::prelude::*;
-
-use crate::app::BugApp;
 
 /// The dialog's groups: (title, [(parameter name, what it is)]). Together
 /// they list every name of `bug_core::params::PARAM_NAMES` once.
@@ -92,14 +91,27 @@ pub fn check_field(base: &Params, name: &str, text: &str) -> Option<String> {
 }
 
 /// The dialog's state.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone)]
 pub struct ParamsDialog {
-    /// Whether it is shown.
-    pub open: bool,
+    open: bool,
     /// The text of each field, by name.
-    pub fields: Vec<(&'static str, String)>,
+    fields: Vec<(&'static str, String)>,
     /// The message of each field rejected by the last Apply.
-    pub errors: Vec<(&'static str, String)>,
+    errors: Vec<(&'static str, String)>,
+    /// What the last Apply or Reset did, for the status: a note, or the
+    /// error naming the first rejected field.
+    verdict: Result<String, String>,
+}
+
+impl Default for ParamsDialog {
+    fn default() -> Self {
+        Self {
+            open: false,
+            fields: Vec::new(),
+            errors: Vec::new(),
+            verdict: Ok(String::new()),
+        }
+    }
 }
 
 impl ParamsDialog {
@@ -113,6 +125,11 @@ impl ParamsDialog {
     pub fn close(&mut self) {
         self.open = false;
         self.errors.clear();
+    }
+
+    /// Whether it is shown.
+    pub fn is_open(&self) -> bool {
+        self.open
     }
 
     fn load(&mut self, params: &Params) {
@@ -137,6 +154,12 @@ impl ParamsDialog {
         self.errors.iter().find(|(n, _)| *n == name).map(|(_, e)| e.as_str())
     }
 
+    /// What the last Apply or Reset to defaults did: `Ok` with a note, or
+    /// `Err` with how many fields kept their old value and why the first did.
+    pub fn verdict(&self) -> Result<&str, &str> {
+        self.verdict.as_deref().map_err(String::as_str)
+    }
+
     /// Applies the fields to `params` in order; returns the accepted
     /// parameters (always valid if `params` was). Rejected fields keep
     /// their old value and their message is kept for display.
@@ -154,89 +177,87 @@ impl ParamsDialog {
                 Some(e) => self.errors.push((name, e)),
             }
         }
+        // Fields show what is now in force; rejected ones their old value.
+        let errors = core::mem::take(&mut self.errors);
+        self.load(&accepted);
+        self.errors = errors;
+        self.verdict = match self.errors.first() {
+            None => Ok("Parameters applied".to_string()),
+            Some((n, e)) => Err(format!(
+                "{} parameter(s) kept their old value — {n}: {e}",
+                self.errors.len()
+            )),
+        };
         accepted
     }
-}
 
-/// Shows the dialog when open.
-pub fn show(app: &mut BugApp, ctx: &egui::Context) {
-    if !app.params_dialog.open {
-        return;
-    }
-    let mut open = true;
-    let mut apply = false;
-    let mut reset = false;
-    egui::Window::new("Parameters")
-        .open(&mut open)
-        .default_width(460.0)
-        .default_pos([24.0, 110.0])
-        .default_height(520.0)
-        .show(ctx, |ui| {
-            ui.label("Values in force; the patent's defaults on a fresh window. Apply checks each field with the engine's rules.");
-            ui.horizontal(|ui| {
-                apply = ui.button("Apply").clicked();
-                reset = ui.button("Reset to defaults").clicked();
+    /// Shows the dialog when open, on the parameters in force; returns the
+    /// parameters to put in force when the user presses Apply (the fields
+    /// the core accepts) or Reset to defaults. [`ParamsDialog::verdict`]
+    /// then says what happened.
+    pub fn show(&mut self, ctx: &egui::Context, current: &Params) -> Option<Params> {
+        if !self.open {
+            return None;
+        }
+        let mut open = true;
+        let mut apply = false;
+        let mut reset = false;
+        egui::Window::new("Parameters")
+            .open(&mut open)
+            .default_width(460.0)
+            .default_pos([24.0, 110.0])
+            .default_height(520.0)
+            .show(ctx, |ui| {
+                ui.label("Values in force; the patent's defaults on a fresh window. Apply checks each field with the engine's rules.");
+                ui.horizontal(|ui| {
+                    apply = ui.button("Apply").clicked();
+                    reset = ui.button("Reset to defaults").clicked();
+                });
+                ui.separator();
+                egui::ScrollArea::vertical().show(ui, |ui| self.groups(ui, current));
             });
-            ui.separator();
-            let dlg = &mut app.params_dialog;
-            let current = &app.doc.params;
-            egui::ScrollArea::vertical().show(ui, |ui| {
-            for (title, fields) in GROUPS {
-                egui::CollapsingHeader::new(*title).default_open(true).show(ui, |ui| {
-                    egui::Grid::new(*title).num_columns(3).striped(true).show(ui, |ui| {
-                        for (name, what) in *fields {
-                            let label = ui.label(*name).on_hover_text(*what);
-                            if let Some((_, text)) = dlg.fields.iter_mut().find(|(n, _)| n == name) {
-                                ui.add(egui::TextEdit::singleline(text).desired_width(90.0).id_salt(*name))
-                                    .labelled_by(label.id);
-                                let live = check_field(current, name, text);
-                                ui.label(egui::RichText::new(*what).small().weak());
+        if !open {
+            self.close();
+        }
+        if apply {
+            return Some(self.apply(current));
+        }
+        if reset {
+            self.load(&Params::default());
+            self.verdict = Ok("Parameters reset to the patent defaults".to_string());
+            return Some(Params::default());
+        }
+        None
+    }
+
+    fn groups(&mut self, ui: &mut egui::Ui, current: &Params) {
+        for (title, fields) in GROUPS {
+            egui::CollapsingHeader::new(*title).default_open(true).show(ui, |ui| {
+                egui::Grid::new(*title).num_columns(3).striped(true).show(ui, |ui| {
+                    for (name, what) in *fields {
+                        let label = ui.label(*name).on_hover_text(*what);
+                        if let Some((_, text)) = self.fields.iter_mut().find(|(n, _)| n == name) {
+                            ui.add(egui::TextEdit::singleline(text).desired_width(90.0).id_salt(*name))
+                                .labelled_by(label.id);
+                            let live = check_field(current, name, text);
+                            ui.label(egui::RichText::new(*what).small().weak());
+                            ui.end_row();
+                            let shown = self
+                                .errors
+                                .iter()
+                                .find(|(n, _)| n == name)
+                                .map(|(_, e)| e.clone())
+                                .or(live);
+                            if let Some(e) = shown {
+                                ui.label("");
+                                ui.colored_label(egui::Color32::from_rgb(255, 90, 90), e);
                                 ui.end_row();
-                                let shown = dlg
-                                    .errors
-                                    .iter()
-                                    .find(|(n, _)| n == name)
-                                    .map(|(_, e)| e.clone())
-                                    .or(live);
-                                if let Some(e) = shown {
-                                    ui.label("");
-                                    ui.colored_label(egui::Color32::from_rgb(255, 90, 90), e);
-                                    ui.end_row();
-                                }
                             }
                         }
-                    });
+                    }
                 });
-            }
             });
-        });
-    if apply {
-        let accepted = app.params_dialog.apply(&app.doc.params);
-        let rejected = app.params_dialog.errors.len();
-        app.set_params(accepted.clone());
-        // Fields show what is now in force; rejected ones their old value.
-        let errors = core::mem::take(&mut app.params_dialog.errors);
-        app.params_dialog.load(&accepted);
-        app.params_dialog.errors = errors;
-        if rejected > 0 {
-            let first = app
-                .params_dialog
-                .errors
-                .first()
-                .map(|(n, e)| format!("{n}: {e}"))
-                .unwrap_or_default();
-            app.fail(format!("{rejected} parameter(s) kept their old value — {first}"));
-        } else {
-            app.notices.info("Parameters applied");
         }
-    }
-    if reset {
-        app.set_params(Params::default());
-        app.params_dialog.load(&Params::default());
-        app.notices.info("Parameters reset to the patent defaults");
-    }
-    if !open {
-        app.params_dialog.close();
     }
 }
 

@@ -2,14 +2,14 @@
 //! patent ([0093]–[0107]) around the car standing at the start, a live
 //! preview, and the numbers written into the parameters.
 //!
-//! Entry points: [`SizingWindow`], [`show`], [`paint_preview`]. The formulas
-//! are in `sizing.rs`; this file only collects clicks and draws.
+//! Entry points: [`SizingWindow`] (its `show` hands back the parameters the
+//! clicks give when the user writes them), [`SizingWindow::paint_preview`].
+//! The formulas are in `sizing.rs`; this file only collects clicks and draws.
 
 use bug_core::antenna::AntennaShape;
 use bug_core::prelude::*;
 use egui::{Color32, Shape, Stroke};
 
-use crate::app::BugApp;
 use crate::sizing::{SizingClicks, SizingKind, to_car_frame};
 use crate::view::ViewTransform;
 
@@ -17,11 +17,11 @@ use crate::view::ViewTransform;
 #[derive(Debug, Clone)]
 pub struct SizingWindow {
     /// Whether it is shown.
-    pub open: bool,
+    open: bool,
     /// Which algorithm is being sized.
-    pub kind: SizingKind,
+    kind: SizingKind,
     /// The clicks so far (car frame).
-    pub clicks: SizingClicks,
+    clicks: SizingClicks,
 }
 
 impl Default for SizingWindow {
@@ -40,6 +40,26 @@ impl SizingWindow {
         self.open = true;
         self.kind = kind;
         self.clicks = SizingClicks::default();
+    }
+
+    /// Closes the window.
+    pub fn close(&mut self) {
+        self.open = false;
+    }
+
+    /// Whether it is shown.
+    pub fn is_open(&self) -> bool {
+        self.open
+    }
+
+    /// Which algorithm is being sized.
+    pub fn kind(&self) -> SizingKind {
+        self.kind
+    }
+
+    /// The clicks so far (car frame).
+    pub fn clicks(&self) -> &[Point] {
+        &self.clicks.clicks
     }
 
     /// Whether clicks on the display go to the sizing.
@@ -91,107 +111,105 @@ pub fn preview_outlines(kind: SizingKind, p: &Params) -> Vec<Vec<Point>> {
     out
 }
 
-/// Draws the candidate car and antennae at the start pose.
-pub fn paint_preview(app: &BugApp, painter: &egui::Painter, t: &ViewTransform) {
-    let start = app.doc.start.pose();
-    let hover = if app.sizing.capturing() {
-        app.view_cache.hover.map(|h| to_car_frame(&start, h))
-    } else {
-        None
-    };
-    let candidate = app.sizing.candidate(&app.doc.params, hover);
-    let colors = [
-        Color32::WHITE,
-        Color32::from_rgb(0, 220, 255),
-        Color32::from_rgb(255, 220, 0),
-        Color32::from_rgb(255, 120, 255),
-    ];
-    for (i, outline) in preview_outlines(app.sizing.kind, &candidate).iter().enumerate() {
-        let pts: Vec<egui::Pos2> = outline.iter().map(|&p| t.to_screen(start.to_world(p))).collect();
-        let color = colors[i.min(colors.len() - 1)];
-        painter.add(Shape::closed_line(pts, Stroke::new(2.0, color)));
+impl SizingWindow {
+    /// Draws the candidate car and antennae at the `start` pose; `hover` is
+    /// the world point under the pointer, which previews the next click.
+    pub fn paint_preview(
+        &self,
+        start: &Pose,
+        params: &Params,
+        hover: Option<Point>,
+        painter: &egui::Painter,
+        t: &ViewTransform,
+    ) {
+        let candidate = self.candidate(params, self.hover_in_car_frame(start, hover));
+        let colors = [
+            Color32::WHITE,
+            Color32::from_rgb(0, 220, 255),
+            Color32::from_rgb(255, 220, 0),
+            Color32::from_rgb(255, 120, 255),
+        ];
+        for (i, outline) in preview_outlines(self.kind, &candidate).iter().enumerate() {
+            let pts: Vec<egui::Pos2> = outline.iter().map(|&p| t.to_screen(start.to_world(p))).collect();
+            let color = colors[i.min(colors.len() - 1)];
+            painter.add(Shape::closed_line(pts, Stroke::new(2.0, color)));
+        }
+        for c in &self.clicks.clicks {
+            painter.circle_filled(t.to_screen(start.to_world(*c)), 4.0, Color32::from_rgb(255, 60, 60));
+        }
+        painter.circle_stroke(t.to_screen(start.position()), 4.0, Stroke::new(2.0, Color32::WHITE));
     }
-    for c in &app.sizing.clicks.clicks {
-        painter.circle_filled(t.to_screen(start.to_world(*c)), 4.0, Color32::from_rgb(255, 60, 60));
-    }
-    painter.circle_stroke(t.to_screen(start.position()), 4.0, Stroke::new(2.0, Color32::WHITE));
-}
 
-/// Shows the window when open.
-pub fn show(app: &mut BugApp, ctx: &egui::Context) {
-    if !app.sizing.open {
-        return;
-    }
-    let mut open = true;
-    let mut write = false;
-    egui::Window::new("Size car and antennae")
-        .open(&mut open)
-        .default_width(380.0)
-        .default_pos([820.0, 380.0])
-        .show(ctx, |ui| {
-            let s = &mut app.sizing;
-            ui.horizontal(|ui| {
-                for kind in [SizingKind::Polyline, SizingKind::Arc] {
-                    if ui.selectable_label(s.kind == kind, kind.label()).clicked() && s.kind != kind {
-                        s.begin(kind);
-                    }
-                }
-            });
-            ui.label("Clicks are taken relative to the car's reference point (the body centre) at the start S, x ahead, y to the left.");
-            ui.separator();
-            for (i, step) in s.kind.steps().iter().enumerate() {
-                let done = s.clicks.clicks.get(i);
-                let text = match done {
-                    Some(p) => format!("done: {} — ({:.1}, {:.1})", step.instruction(), p.x, p.y),
-                    None if i == s.clicks.clicks.len() => format!("next: {}", step.instruction()),
-                    None => format!("later: {}", step.instruction()),
-                };
-                ui.label(text);
-            }
-            ui.separator();
-            let hover = if s.capturing() {
-                app.view_cache.hover.map(|h| to_car_frame(&app.doc.start.pose(), h))
-            } else {
-                None
-            };
-            let mut preview = s.clicks.clone();
-            if let Some(h) = hover {
-                preview.push(s.kind, h);
-            }
-            egui::Grid::new("sizing_values").num_columns(2).show(ui, |ui| {
-                for (name, value) in preview.values(s.kind) {
-                    ui.label(name);
-                    ui.label(format!("{value:.1}"));
-                    ui.end_row();
-                }
-            });
-            ui.horizontal(|ui| {
-                if ui.button("Undo click").clicked() {
-                    s.clicks.undo();
-                }
-                if ui.button("Start over").clicked() {
-                    s.clicks = SizingClicks::default();
-                }
-                write = ui
-                    .add_enabled(!s.clicks.clicks.is_empty(), egui::Button::new("Write into parameters"))
-                    .clicked();
-            });
-        });
-    if write {
-        let candidate = app.sizing.clicks.apply(app.sizing.kind, &app.doc.params);
-        match candidate.validate() {
-            Ok(()) => {
-                app.set_params(candidate);
-                app.params_dialog.open = false;
-                app.notices.info("Sizes written into the parameters");
-                app.sizing.open = false;
-            }
-            Err(e) => {
-                app.fail(format!("These sizes cannot run: {e}"));
-            }
+    /// The pointer in the car frame of `start`, while clicks are wanted.
+    fn hover_in_car_frame(&self, start: &Pose, hover: Option<Point>) -> Option<Point> {
+        if self.capturing() {
+            hover.map(|h| to_car_frame(start, h))
+        } else {
+            None
         }
     }
-    if !open {
-        app.sizing.open = false;
+
+    /// Shows the window when open, around the car at `start` with the
+    /// parameters in force and the pointer at world point `hover`; returns
+    /// the parameters the clicks give when the user writes them in (not
+    /// validated: the app refuses sizes that cannot run).
+    pub fn show(&mut self, ctx: &egui::Context, start: &Pose, params: &Params, hover: Option<Point>) -> Option<Params> {
+        if !self.open {
+            return None;
+        }
+        let mut open = true;
+        let mut write = false;
+        let hover = self.hover_in_car_frame(start, hover);
+        egui::Window::new("Size car and antennae")
+            .open(&mut open)
+            .default_width(380.0)
+            .default_pos([820.0, 380.0])
+            .show(ctx, |ui| {
+                ui.horizontal(|ui| {
+                    for kind in [SizingKind::Polyline, SizingKind::Arc] {
+                        if ui.selectable_label(self.kind == kind, kind.label()).clicked() && self.kind != kind {
+                            self.begin(kind);
+                        }
+                    }
+                });
+                ui.label("Clicks are taken relative to the car's reference point (the body centre) at the start S, x ahead, y to the left.");
+                ui.separator();
+                for (i, step) in self.kind.steps().iter().enumerate() {
+                    let done = self.clicks.clicks.get(i);
+                    let text = match done {
+                        Some(p) => format!("done: {} — ({:.1}, {:.1})", step.instruction(), p.x, p.y),
+                        None if i == self.clicks.clicks.len() => format!("next: {}", step.instruction()),
+                        None => format!("later: {}", step.instruction()),
+                    };
+                    ui.label(text);
+                }
+                ui.separator();
+                let mut preview = self.clicks.clone();
+                if let Some(h) = hover {
+                    preview.push(self.kind, h);
+                }
+                egui::Grid::new("sizing_values").num_columns(2).show(ui, |ui| {
+                    for (name, value) in preview.values(self.kind) {
+                        ui.label(name);
+                        ui.label(format!("{value:.1}"));
+                        ui.end_row();
+                    }
+                });
+                ui.horizontal(|ui| {
+                    if ui.button("Undo click").clicked() {
+                        self.clicks.undo();
+                    }
+                    if ui.button("Start over").clicked() {
+                        self.clicks = SizingClicks::default();
+                    }
+                    write = ui
+                        .add_enabled(!self.clicks.clicks.is_empty(), egui::Button::new("Write into parameters"))
+                        .clicked();
+                });
+            });
+        if !open {
+            self.open = false;
+        }
+        write.then(|| self.clicks.apply(self.kind, params))
     }
 }

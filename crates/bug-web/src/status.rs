@@ -7,10 +7,10 @@ use crate::app::BugApp;
 use crate::run::RunState;
 
 /// Shows the status bar.
-pub fn status_bar(app: &mut BugApp, ui: &mut egui::Ui) {
+pub fn status_bar(app: &BugApp, ui: &mut egui::Ui) {
     let s = app.api_state();
     ui.horizontal_wrapped(|ui| {
-        let state = match app.runner.state() {
+        let state = match app.runner().state() {
             RunState::Idle => "ready".to_string(),
             RunState::Running => "running".to_string(),
             RunState::Paused => "paused".to_string(),
@@ -31,7 +31,7 @@ pub fn status_bar(app: &mut BugApp, ui: &mut egui::Ui) {
         ui.label(format!("outcome {}", s.outcome.as_deref().unwrap_or("—")));
         ui.separator();
         ui.label(format!("H {} L {}", s.hits, s.leaves));
-        if let Some(h) = app.view_cache.hover {
+        if let Some(h) = app.hover() {
             ui.separator();
             ui.label(format!("x {:.1} y {:.1}", h.x, h.y));
         }

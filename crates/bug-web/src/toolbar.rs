@@ -1,58 +1,56 @@
 //! The tool bar: save, print/export, zoom, pan, rotate, mark (the patent's
 //! tool bar), then the drawing tools and the run controls with the speed.
 //!
-//! Entry point: [`tool_bar`].
+//! Entry point: [`tool_bar`]. Like the menus, it only pushes actions.
 
+use crate::action::{Action, Actions, Export};
 use crate::app::BugApp;
 use crate::tools::Tool;
 
-fn tool_button(app: &mut BugApp, ui: &mut egui::Ui, tool: Tool) {
+fn tool_button(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions, tool: Tool) {
     let r = ui
-        .selectable_label(app.settings.tool == tool, tool.label())
+        .selectable_label(app.settings().tool == tool, tool.label())
         .on_hover_text(tool.hint());
     if r.clicked() {
-        app.settings.tool = tool;
+        out.push(Action::SelectTool(tool));
         if tool != Tool::Polyline {
-            app.view_cache.polyline.clear();
+            out.push(Action::CancelPolyline);
         }
     }
+}
+
+/// A button with a tooltip that asks for `action` when clicked.
+fn action_button(ui: &mut egui::Ui, out: &mut Actions, label: &str, hint: &str, action: Action) {
+    out.push_if(ui.button(label).on_hover_text(hint).clicked(), action);
 }
 
 /// Shows the tool bar: one row of view and drawing tools, one row of run
 /// controls with the speed and the active tool's size (two fixed rows, so
 /// no button moves when a slider comes and goes).
-pub fn tool_bar(app: &mut BugApp, ui: &mut egui::Ui) {
+pub fn tool_bar(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     ui.horizontal_wrapped(|ui| {
-        if ui
-            .button("Save")
-            .on_hover_text("Save the scenario (map, start, goal, parameters, marks)")
-            .clicked()
-        {
-            app.save_scenario();
-        }
-        if ui.button("Print").on_hover_text("Print the view").clicked() {
-            app.print(ui.ctx());
-        }
-        if ui
-            .button("Export")
-            .on_hover_text("Export the view as a PNG picture")
-            .clicked()
-        {
-            app.export_picture(ui.ctx());
-        }
+        action_button(
+            ui,
+            out,
+            "Save",
+            "Save the scenario (map, start, goal, parameters, marks)",
+            Action::Save(Export::Scenario),
+        );
+        action_button(ui, out, "Print", "Print the view", Action::Print);
+        action_button(
+            ui,
+            out,
+            "Export",
+            "Export the view as a PNG picture",
+            Action::Save(Export::Picture),
+        );
         ui.separator();
-        if ui.button("Zoom +").on_hover_text("Zoom in").clicked() {
-            app.settings.view.zoom_by(1.25);
+        action_button(ui, out, "Zoom +", "Zoom in", Action::ZoomIn);
+        action_button(ui, out, "Zoom −", "Zoom out", Action::ZoomOut);
+        action_button(ui, out, "Fit", "Fit the map to the view", Action::FitView);
+        for tool in [Tool::Pan, Tool::Rotate, Tool::Mark] {
+            tool_button(app, ui, out, tool);
         }
-        if ui.button("Zoom −").on_hover_text("Zoom out").clicked() {
-            app.settings.view.zoom_by(0.8);
-        }
-        if ui.button("Fit").on_hover_text("Fit the map to the view").clicked() {
-            app.settings.view.fit();
-        }
-        tool_button(app, ui, Tool::Pan);
-        tool_button(app, ui, Tool::Rotate);
-        tool_button(app, ui, Tool::Mark);
         ui.separator();
         for tool in [
             Tool::Brush,
@@ -62,66 +60,52 @@ pub fn tool_bar(app: &mut BugApp, ui: &mut egui::Ui) {
             Tool::Start,
             Tool::Goal,
         ] {
-            tool_button(app, ui, tool);
+            tool_button(app, ui, out, tool);
         }
         ui.separator();
-        if ui
-            .add_enabled(app.history.can_undo(), egui::Button::new("Undo"))
-            .on_hover_text("Undo map edit (Ctrl+Z)")
-            .clicked()
-        {
-            app.undo();
-        }
-        if ui
-            .add_enabled(app.history.can_redo(), egui::Button::new("Redo"))
-            .on_hover_text("Redo map edit (Ctrl+Y)")
-            .clicked()
-        {
-            app.redo();
-        }
+        let history = app.history();
+        let undo = ui
+            .add_enabled(history.can_undo(), egui::Button::new("Undo"))
+            .on_hover_text("Undo map edit (Ctrl+Z)");
+        out.push_if(undo.clicked(), Action::Undo);
+        let redo = ui
+            .add_enabled(history.can_redo(), egui::Button::new("Redo"))
+            .on_hover_text("Redo map edit (Ctrl+Y)");
+        out.push_if(redo.clicked(), Action::Redo);
     });
     ui.horizontal_wrapped(|ui| {
-        run_controls(app, ui);
-        match app.settings.tool {
+        run_controls(app, ui, out);
+        let settings = app.settings();
+        match settings.tool {
             Tool::Brush | Tool::Eraser => {
                 ui.separator();
-                ui.add(
-                    egui::Slider::new(&mut app.settings.brush_radius, 1.0..=40.0)
-                        .text(format!("{} size", app.settings.tool.label()))
-                        .integer(),
-                );
+                let mut radius = settings.brush_radius;
+                let slider = egui::Slider::new(&mut radius, 1.0..=40.0)
+                    .text(format!("{} size", settings.tool.label()))
+                    .integer();
+                if ui.add(slider).changed() {
+                    out.push(Action::SetBrushRadius(radius));
+                }
             }
             Tool::Polyline => {
                 ui.separator();
-                ui.add(
-                    egui::Slider::new(&mut app.settings.wall_width, 1.0..=20.0)
-                        .text("wall width")
-                        .integer(),
-                );
+                let mut width = settings.wall_width;
+                let slider = egui::Slider::new(&mut width, 1.0..=20.0).text("wall width").integer();
+                if ui.add(slider).changed() {
+                    out.push(Action::SetWallWidth(width));
+                }
             }
             _ => {}
         }
     });
 }
 
-fn run_controls(app: &mut BugApp, ui: &mut egui::Ui) {
-    if ui
-        .button("Start")
-        .on_hover_text("Start or resume the run (Space)")
-        .clicked()
-    {
-        let _ = app.start();
-    }
-    if ui.button("Stop").on_hover_text("Pause the run (Space)").clicked() {
-        app.stop();
-    }
-    if ui.button("Step").on_hover_text("Run one cycle (.)").clicked() {
-        let _ = app.step();
-    }
-    if ui.button("Reset").on_hover_text("Back to the start (R)").clicked() {
-        app.reset();
-    }
-    let speed = &mut app.settings.speed;
+fn run_controls(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
+    action_button(ui, out, "Start", "Start or resume the run (Space)", Action::Start);
+    action_button(ui, out, "Stop", "Pause the run (Space)", Action::Stop);
+    action_button(ui, out, "Step", "Run one cycle (.)", Action::Step);
+    action_button(ui, out, "Reset", "Back to the start (R)", Action::Reset);
+    let mut speed = app.settings().speed;
     ui.checkbox(&mut speed.max, "max speed")
         .on_hover_text("Run as many steps as fit in each frame");
     ui.add_enabled(
@@ -130,4 +114,7 @@ fn run_controls(app: &mut BugApp, ui: &mut egui::Ui) {
             .logarithmic(true)
             .text("steps/frame"),
     );
+    if speed != app.settings().speed {
+        out.push(Action::SetSpeed(speed));
+    }
 }

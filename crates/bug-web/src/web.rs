@@ -13,6 +13,7 @@
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
 
+use crate::action::Action;
 use crate::app::BugApp;
 use crate::files::{FileKind, Inbox, Incoming};
 
@@ -99,13 +100,14 @@ fn js_error(message: &str) -> JsValue {
     js_sys::Error::new(message).into()
 }
 
-/// Runs `f` on the app between frames and asks for a repaint.
+/// Runs `f` on the app between frames and asks for a repaint (the API's
+/// actions are applied at once, so the next call already sees their effect).
 fn with_app<R>(runner: &eframe::WebRunner, f: impl FnOnce(&mut BugApp) -> R) -> Result<R, JsValue> {
     let mut app = runner
         .app_mut::<BugApp>()
         .ok_or_else(|| js_error("bugsim is busy or has stopped; try again"))?;
     let out = f(&mut app);
-    app.files.request_repaint();
+    app.files().request_repaint();
     Ok(out)
 }
 
@@ -126,7 +128,7 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
 
     let r = runner.clone();
     let scenario = Closure::<dyn Fn() -> Result<JsValue, JsValue>>::new(move || {
-        with_app(&r, |app| JsValue::from_str(&app.doc.to_json()))
+        with_app(&r, |app| JsValue::from_str(&app.doc().to_json()))
     });
     set_fn(&api, "scenario", scenario.as_ref())?;
     scenario.forget();
@@ -137,7 +139,11 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
             Some(s) => s,
             None => js_sys::JSON::stringify(&json)?.as_string().unwrap_or_default(),
         };
-        with_app(&r, |app| app.open_scenario_text("loadScenario", &text))?.map_err(|e| js_error(&e))
+        let load = Action::LoadScenario {
+            name: "loadScenario".to_string(),
+            json: text,
+        };
+        with_app(&r, |app| app.apply(load))?.map_err(|e| js_error(&e))
     });
     set_fn(&api, "loadScenario", load.as_ref())?;
     load.forget();
@@ -149,21 +155,18 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     set_fn(&api, "setAlgorithm", set_algorithm.as_ref())?;
     set_algorithm.forget();
 
-    let r = runner.clone();
-    let start =
-        Closure::<dyn Fn() -> Result<(), JsValue>>::new(move || with_app(&r, BugApp::start)?.map_err(|e| js_error(&e)));
-    set_fn(&api, "start", start.as_ref())?;
-    start.forget();
-
-    let r = runner.clone();
-    let stop = Closure::<dyn Fn() -> Result<(), JsValue>>::new(move || with_app(&r, BugApp::stop));
-    set_fn(&api, "stop", stop.as_ref())?;
-    stop.forget();
-
-    let r = runner.clone();
-    let reset = Closure::<dyn Fn() -> Result<(), JsValue>>::new(move || with_app(&r, BugApp::reset));
-    set_fn(&api, "reset", reset.as_ref())?;
-    reset.forget();
+    for (name, action) in [
+        ("start", Action::Start),
+        ("stop", Action::Stop),
+        ("reset", Action::Reset),
+    ] {
+        let r = runner.clone();
+        let call = Closure::<dyn Fn() -> Result<(), JsValue>>::new(move || {
+            with_app(&r, |app| app.apply(action.clone()))?.map_err(|e| js_error(&e))
+        });
+        set_fn(&api, name, call.as_ref())?;
+        call.forget();
+    }
 
     let window = web_sys::window().ok_or_else(|| js_error("no window"))?;
     js_sys::Reflect::set(&window, &JsValue::from_str("bugsim"), &api)?;

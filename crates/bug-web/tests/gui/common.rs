@@ -1,8 +1,6 @@
 //! Shared helpers of the GUI tests: a harness around the whole window,
 //! mouse input in world coordinates, and an in-memory eframe storage.
 
-#![allow(dead_code)]
-
 use std::collections::HashMap;
 
 use bug_core::prelude::*;
@@ -37,7 +35,7 @@ pub fn frames(h: &mut Harness<'_, BugApp>, n: usize) {
 
 /// Screen position of a world point on the display.
 pub fn screen(h: &Harness<'_, BugApp>, p: Point) -> Pos2 {
-    let t = h.state().view_cache.transform.expect("the display has been shown");
+    let t = h.state().view_transform().expect("the display has been shown");
     t.to_screen(p)
 }
 
@@ -119,6 +117,23 @@ pub fn shows(h: &Harness<'_, BugApp>, text: &str) -> bool {
     h.query_all_by_label_contains(text).next().is_some()
 }
 
+/// Applies `action` at once, as the JavaScript API does; panics on failure.
+pub fn apply(h: &mut Harness<'_, BugApp>, action: bug_web::Action) {
+    h.state_mut().apply(action).expect("the action applies");
+    frames(h, 1);
+}
+
+/// Replaces the map by a free 640 × 400 one, as File → New map does.
+pub fn free_map(h: &mut Harness<'_, BugApp>) {
+    apply(
+        h,
+        bug_web::Action::NewMap {
+            width: 640,
+            height: 400,
+        },
+    );
+}
+
 /// An eframe storage in memory.
 #[derive(Debug, Default)]
 pub struct MemoryStorage(pub HashMap<String, String>);
@@ -141,5 +156,5 @@ impl eframe::Storage for MemoryStorage {
 
 /// The cell under world point `p` is an obstacle.
 pub fn occupied(app: &BugApp, p: Point) -> bool {
-    app.doc.map.is_occupied_at(p)
+    app.doc().map.is_occupied_at(p)
 }
