@@ -12,7 +12,6 @@ use serde::Serialize;
 
 use crate::action::Action;
 use crate::app::BugApp;
-use crate::document::parse_algorithm;
 
 /// Map size in cells.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -117,7 +116,9 @@ impl BugApp {
     /// `bugsim.setAlgorithm(name)` with a CLI name; the message names the
     /// known ones on failure.
     pub fn api_set_algorithm(&mut self, name: &str) -> Result<(), String> {
-        let kind = parse_algorithm(name).map_err(|e| self.fail(e.to_string()))?;
+        let kind = name
+            .parse::<bug_core::params::AlgorithmKind>()
+            .map_err(|e| self.fail(e.to_string()))?;
         self.apply(Action::SetAlgorithm(kind))
     }
 }
