@@ -1,90 +1,68 @@
 //! Run → Parameters…: every parameter of `bug_core::params::Params` in one
-//! dialog, checked field by field with the core's own rules and messages.
+//! dialog, laid out from the core's parameter table and checked field by
+//! field with the core's own rules and messages.
 //!
 //! Entry points: [`ParamsDialog`] (its `show` hands back the parameters to
-//! put in force), [`GROUPS`]. On opening, each
-//! field shows the value in force (the patent defaults on a fresh window).
-//! Apply takes the fields in order: a field is accepted only if
-//! `Params::set` parses it and `Params::validate` accepts the parameters
-//! with it; a rejected field keeps its old value and shows the core's
-//! message. Reset to defaults puts the patent defaults back.
+//! put in force), [`field_label`], [`value_text`]. Each row of
+//! `bug_core::params::PARAM_TABLE` is one field, under its group's
+//! heading, labelled with its human name and unit ("Car length (cells)");
+//! the key and the doc line are in the tooltip, the valid range beside the
+//! field. On opening, each field shows the value in force (the patent
+//! defaults on a fresh window). Apply takes the fields in table order: a
+//! field is accepted only if the core parses it and `Params::validate`
+//! accepts the parameters with it; a rejected field keeps its old value and
+//! shows the core's message. Reset to defaults puts the patent defaults back.
 
-use bug_core::params::PARAM_NAMES;
+use bug_core::params::{PARAM_TABLE, ParamGroup, ParamSpec, param_spec};
 use bug_core::prelude::*;
 
-/// The dialog's groups: (title, [(parameter name, what it is)]). Together
-/// they list every name of `bug_core::params::PARAM_NAMES` once.
-pub const GROUPS: &[(&str, &[(&str, &str)])] = &[
-    (
-        "Scenario",
-        &[
-            ("walk_distance", "start-to-goal distance for Goal from walk distance"),
-            ("step", "distance per sensor reading (one cycle)"),
-            ("goal_tolerance", "the run ends this close to the goal"),
-        ],
-    ),
-    (
-        "Car and sensor",
-        &[
-            ("car_length", "body length"),
-            ("car_width", "body width"),
-            ("sensor_range", "laser range (also the free-walk check)"),
-            ("fov_deg", "field of view, degrees"),
-            ("sensor_resolution_deg", "angle between rays, degrees"),
-            ("range_noise", "Gaussian range noise σ (0 = exact)"),
-            ("noise_seed", "seed of the range noise"),
-        ],
-    ),
-    (
-        "Polyline Bug antennae",
-        &[
-            ("small_arc_radius", "small semicircle Dscs radius W1"),
-            ("large_arc_radius", "large semicircle Dscb radius W2"),
-            ("rect_length", "front rectangle length"),
-            ("rect_width", "front rectangle width (= 2·W2)"),
-        ],
-    ),
-    (
-        "Arc Bug antennae and tentacles",
-        &[
-            ("small_rect_width", "small rectangle Drecs width"),
-            ("large_rect_width", "large rectangle Drecb width"),
-            ("rect_antenna_length", "rectangle length from the centre"),
-            ("min_turn_radius", "minimum turning radius"),
-            ("rho", "ρ: tentacle spread (> 1)"),
-            ("tentacles_per_side", "tentacles on each side"),
-            ("tentacle_length", "arc length of a tentacle"),
-            ("tentacle_spacing", "spacing of tentacle samples"),
-        ],
-    ),
-    (
-        "Boundary following",
-        &[
-            ("straight_distance", "straight phase length"),
-            ("approach_angle_deg", "approach-turn angle limit, degrees"),
-            ("leave_margin", "a leave point must be this much closer"),
-        ],
-    ),
-    (
-        "Run limits",
-        &[
-            ("max_steps", "step limit"),
-            ("stuck_steps", "cycles without motion before stuck"),
-            ("trace_every", "keep every Nth pose in the trace"),
-        ],
-    ),
-];
-
-/// The text of parameter `name` as the dialog shows it.
-pub fn value_text(p: &Params, name: &str) -> String {
-    p.get(name).map(|v| format!("{v}")).unwrap_or_default()
+/// The label of a parameter's field: its human name, and its unit in
+/// brackets when it has one ("Car length (cells)", "Rho").
+pub fn field_label(spec: &ParamSpec) -> String {
+    if spec.unit.is_empty() {
+        spec.label.to_string()
+    } else {
+        format!("{} ({})", spec.label, spec.unit)
+    }
 }
 
-/// Why `text` cannot be the value of `name` on top of `base`, in the
+/// The tooltip of a parameter's field: the key files and the command line
+/// use, and the doc line.
+fn field_hint(spec: &ParamSpec) -> String {
+    format!("{} — {}", spec.key, without_cjk_terms(spec.doc))
+}
+
+/// `doc` without the patent's Chinese terms in brackets (" (车身长)"): the
+/// app's fonts have no CJK glyphs, so they would show as empty boxes.
+fn without_cjk_terms(doc: &str) -> String {
+    let mut out = String::with_capacity(doc.len());
+    let mut rest = doc;
+    while let Some(open) = rest.find(" (") {
+        let Some(len) = rest[open..].find(')') else {
+            break;
+        };
+        let inner = &rest[open + 2..open + len];
+        out.push_str(&rest[..open]);
+        if !inner.chars().any(|c| c >= '\u{2E80}') {
+            out.push_str(&rest[open..=open + len]);
+        }
+        rest = &rest[open + len + 1..];
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The text of parameter `key` as the dialog shows it (empty for an
+/// unknown key).
+pub fn value_text(p: &Params, key: &str) -> String {
+    param_spec(key).map(|s| format!("{}", s.get(p))).unwrap_or_default()
+}
+
+/// Why `text` cannot be the value of `spec` on top of `base`, in the
 /// core's words; `None` if it can.
-pub fn check_field(base: &Params, name: &str, text: &str) -> Option<String> {
+fn check_field(base: &Params, spec: &ParamSpec, text: &str) -> Option<String> {
     let mut trial = base.clone();
-    if let Err(e) = trial.set(name, text) {
+    if let Err(e) = spec.set_text(&mut trial, text) {
         return Some(e.to_string());
     }
     trial.validate().err().map(|e| e.to_string())
@@ -94,9 +72,9 @@ pub fn check_field(base: &Params, name: &str, text: &str) -> Option<String> {
 #[derive(Debug, Clone)]
 pub struct ParamsDialog {
     open: bool,
-    /// The text of each field, by name.
-    fields: Vec<(&'static str, String)>,
-    /// The message of each field rejected by the last Apply.
+    /// The text of each field, in table order.
+    fields: Vec<(&'static ParamSpec, String)>,
+    /// The message of each field rejected by the last Apply, by key.
     errors: Vec<(&'static str, String)>,
     /// What the last Apply or Reset did, for the status: a note, or the
     /// error naming the first rejected field.
@@ -133,25 +111,25 @@ impl ParamsDialog {
     }
 
     fn load(&mut self, params: &Params) {
-        self.fields = PARAM_NAMES.iter().map(|&n| (n, value_text(params, n))).collect();
+        self.fields = PARAM_TABLE.iter().map(|s| (s, format!("{}", s.get(params)))).collect();
         self.errors.clear();
     }
 
-    /// The text of field `name`.
-    pub fn field(&self, name: &str) -> Option<&str> {
-        self.fields.iter().find(|(n, _)| *n == name).map(|(_, t)| t.as_str())
+    /// The text of the field of parameter `key`.
+    pub fn field(&self, key: &str) -> Option<&str> {
+        self.fields.iter().find(|(s, _)| s.key == key).map(|(_, t)| t.as_str())
     }
 
-    /// Sets the text of field `name` (as typing would).
-    pub fn set_field(&mut self, name: &str, text: &str) {
-        if let Some((_, t)) = self.fields.iter_mut().find(|(n, _)| *n == name) {
+    /// Sets the text of the field of parameter `key` (as typing would).
+    pub fn set_field(&mut self, key: &str, text: &str) {
+        if let Some((_, t)) = self.fields.iter_mut().find(|(s, _)| s.key == key) {
             *t = text.to_string();
         }
     }
 
-    /// The message shown under field `name`, if it was rejected.
-    pub fn error(&self, name: &str) -> Option<&str> {
-        self.errors.iter().find(|(n, _)| *n == name).map(|(_, e)| e.as_str())
+    /// The message shown under the field of `key`, if it was rejected.
+    pub fn error(&self, key: &str) -> Option<&str> {
+        self.errors.iter().find(|(k, _)| *k == key).map(|(_, e)| e.as_str())
     }
 
     /// What the last Apply or Reset to defaults did: `Ok` with a note, or
@@ -160,34 +138,33 @@ impl ParamsDialog {
         self.verdict.as_deref().map_err(String::as_str)
     }
 
-    /// Applies the fields to `params` in order; returns the accepted
+    /// Applies the fields to `params` in table order; returns the accepted
     /// parameters (always valid if `params` was). Rejected fields keep
     /// their old value and their message is kept for display.
     pub fn apply(&mut self, params: &Params) -> Params {
         let mut accepted = params.clone();
-        self.errors.clear();
-        for (name, text) in &self.fields {
-            if value_text(&accepted, name) == text.trim() {
+        let mut errors = Vec::new();
+        for (spec, text) in &self.fields {
+            if format!("{}", spec.get(&accepted)) == text.trim() {
                 continue;
             }
-            match check_field(&accepted, name, text) {
+            match check_field(&accepted, spec, text) {
                 None => {
-                    let _ = accepted.set(name, text);
+                    let _ = spec.set_text(&mut accepted, text);
                 }
-                Some(e) => self.errors.push((name, e)),
+                Some(e) => errors.push((spec.key, e)),
             }
         }
         // Fields show what is now in force; rejected ones their old value.
-        let errors = core::mem::take(&mut self.errors);
         self.load(&accepted);
-        self.errors = errors;
-        self.verdict = match self.errors.first() {
+        self.verdict = match errors.first() {
             None => Ok("Parameters applied".to_string()),
-            Some((n, e)) => Err(format!(
-                "{} parameter(s) kept their old value — {n}: {e}",
-                self.errors.len()
+            Some((key, e)) => Err(format!(
+                "{} parameter(s) kept their old value — {key}: {e}",
+                errors.len()
             )),
         };
+        self.errors = errors;
         accepted
     }
 
@@ -208,13 +185,20 @@ impl ParamsDialog {
             .default_pos([24.0, 110.0])
             .default_height(520.0)
             .show(ctx, |ui| {
-                ui.label("Values in force; the patent's defaults on a fresh window. Apply checks each field with the engine's rules.");
+                ui.label(
+                    "Values in force; the patent's defaults on a fresh window. Apply checks each field with the \
+                     engine's rules. Hover a name for its key and what it does.",
+                );
                 ui.horizontal(|ui| {
                     apply = ui.button("Apply").clicked();
                     reset = ui.button("Reset to defaults").clicked();
                 });
                 ui.separator();
-                egui::ScrollArea::vertical().show(ui, |ui| self.groups(ui, current));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    for &group in ParamGroup::ALL.iter() {
+                        self.group(ui, group, current);
+                    }
+                });
             });
         if !open {
             self.close();
@@ -230,34 +214,35 @@ impl ParamsDialog {
         None
     }
 
-    fn groups(&mut self, ui: &mut egui::Ui, current: &Params) {
-        for (title, fields) in GROUPS {
-            egui::CollapsingHeader::new(*title).default_open(true).show(ui, |ui| {
-                egui::Grid::new(*title).num_columns(3).striped(true).show(ui, |ui| {
-                    for (name, what) in *fields {
-                        let label = ui.label(*name).on_hover_text(*what);
-                        if let Some((_, text)) = self.fields.iter_mut().find(|(n, _)| n == name) {
-                            ui.add(egui::TextEdit::singleline(text).desired_width(90.0).id_salt(*name))
-                                .labelled_by(label.id);
-                            let live = check_field(current, name, text);
-                            ui.label(egui::RichText::new(*what).small().weak());
-                            ui.end_row();
-                            let shown = self
-                                .errors
-                                .iter()
-                                .find(|(n, _)| n == name)
-                                .map(|(_, e)| e.clone())
-                                .or(live);
-                            if let Some(e) = shown {
-                                ui.label("");
-                                ui.colored_label(egui::Color32::from_rgb(255, 90, 90), e);
-                                ui.end_row();
-                            }
-                        }
+    /// One group's heading and its fields: label, text field, valid range,
+    /// and the message of a value the core refuses.
+    fn group(&mut self, ui: &mut egui::Ui, group: ParamGroup, current: &Params) {
+        let title = group.label();
+        egui::CollapsingHeader::new(title).default_open(true).show(ui, |ui| {
+            egui::Grid::new(title).num_columns(3).striped(true).show(ui, |ui| {
+                for (spec, text) in self.fields.iter_mut().filter(|(s, _)| s.group == group) {
+                    let hint = field_hint(spec);
+                    let label = ui.label(field_label(spec)).on_hover_text(&hint);
+                    ui.add(egui::TextEdit::singleline(text).desired_width(90.0).id_salt(spec.key))
+                        .labelled_by(label.id)
+                        .on_hover_text(&hint);
+                    ui.label(egui::RichText::new(spec.range_text()).small().weak());
+                    ui.end_row();
+                    let live = check_field(current, spec, text);
+                    let shown = self
+                        .errors
+                        .iter()
+                        .find(|(k, _)| *k == spec.key)
+                        .map(|(_, e)| e.clone())
+                        .or(live);
+                    if let Some(e) = shown {
+                        ui.label("");
+                        ui.colored_label(egui::Color32::from_rgb(255, 90, 90), e);
+                        ui.end_row();
                     }
-                });
+                }
             });
-        }
+        });
     }
 }
 
@@ -266,11 +251,41 @@ mod tests {
     use super::*;
 
     #[test]
-    fn groups_list_every_parameter_once() {
-        let mut names: Vec<&str> = GROUPS.iter().flat_map(|(_, f)| f.iter().map(|(n, _)| *n)).collect();
-        names.sort_unstable();
-        let mut all: Vec<&str> = PARAM_NAMES.to_vec();
-        all.sort_unstable();
-        assert_eq!(names, all);
+    fn every_parameter_has_one_field_under_its_group() {
+        let mut d = ParamsDialog::default();
+        d.open(&Params::default());
+        assert_eq!(d.fields.len(), PARAM_TABLE.len());
+        for spec in PARAM_TABLE {
+            assert!(ParamGroup::ALL.contains(&spec.group), "{} has a shown group", spec.key);
+            assert_eq!(
+                d.field(spec.key),
+                Some(value_text(&Params::default(), spec.key).as_str())
+            );
+        }
+    }
+
+    #[test]
+    fn labels_carry_the_unit_and_the_tooltip_the_key() {
+        let spec = param_spec("car_length").expect("a parameter");
+        assert!(field_label(spec).starts_with(spec.label));
+        if !spec.unit.is_empty() {
+            assert!(field_label(spec).ends_with(&format!("({})", spec.unit)));
+        }
+        assert!(field_hint(spec).starts_with("car_length — "));
+    }
+
+    #[test]
+    fn tooltips_drop_the_chinese_terms_the_fonts_lack() {
+        assert_eq!(
+            without_cjk_terms("body length (车身长), centred on the reference point"),
+            "body length, centred on the reference point"
+        );
+        assert_eq!(
+            without_cjk_terms("spread (> 1) of tentacles (触角)"),
+            "spread (> 1) of tentacles"
+        );
+        for spec in PARAM_TABLE {
+            assert!(!field_hint(spec).chars().any(|c| c >= '\u{2E80}'), "{}", spec.key);
+        }
     }
 }

@@ -80,7 +80,11 @@ fn parameter_dialog_rejects_each_invalid_value_with_the_core_message() {
 fn parameter_dialog_accepts_typed_text() {
     let mut h = harness();
     menu_click(&mut h, "Run", "Parameters…");
-    let field = h.get_by_label("sensor_range");
+    // Found by its human label with the unit, from the core's table.
+    let spec = bug_core::params::param_spec("sensor_range").expect("a parameter");
+    let label = bug_web::params_dialog::field_label(spec);
+    assert_eq!(label, "Sensor range (cells)");
+    let field = h.get_by_label(&label);
     field.focus();
     field.type_text("0");
     frames(&mut h, 2);
