@@ -9,7 +9,7 @@ use crate::geom::{Vector, distance, vector_heading, wrap_angle};
 use crate::params::Params;
 
 /// Heading error below which the car counts as aligned with the goal.
-pub const ALIGN_TOLERANCE: f64 = 1e-9;
+pub(crate) const ALIGN_TOLERANCE: f64 = 1e-9;
 
 /// The go-to-goal algorithm.
 #[derive(Debug, Clone)]

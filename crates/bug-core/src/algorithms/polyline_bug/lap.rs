@@ -9,7 +9,11 @@
 //! off when it lies outside. A loop that passes neither test came from a
 //! follower that slipped from one obstacle to a neighbour.
 
-use crate::geom::Point;
+use crate::action::Outcome;
+use crate::geom::{Point, Side, distance};
+
+use super::{LAP_SPACING, PolylineBug, State, View};
+use crate::algorithms::Circuit;
 
 /// Twice the signed area of the closed polygon (positive counter-clockwise).
 fn double_area(poly: &[Point]) -> f64 {
@@ -52,6 +56,35 @@ pub fn separates(lap: &[Point], obstacle_left: bool, goal: Point) -> bool {
     let goal_inside = winding(lap, goal) != 0;
     let around_obstacle = (area > 0.0) == obstacle_left;
     goal_inside == around_obstacle
+}
+
+impl PolylineBug {
+    /// Records the lap path and tells whether it closed: back within
+    /// `lap_radius` of H after having been twice that far from it.
+    pub(super) fn lap_closed(&mut self, v: &View) -> bool {
+        let here = v.pose.position();
+        if self.lap.last().is_none_or(|q| distance(*q, here) >= LAP_SPACING) {
+            self.lap.push(here);
+        }
+        let radius = self.lap_radius;
+        self.circuit.as_mut().is_some_and(|c| c.observe(here, radius))
+    }
+
+    /// A closed lap: `unreachable` when it separates the car from T, or
+    /// after a second lap; otherwise the following turns round once. The
+    /// state the car is in next.
+    pub(super) fn close_lap(&mut self, v: &View, c: Circuit) -> State {
+        let obstacle_left = c.obstacle == Side::Left;
+        if c.turned_round || separates(&self.lap, obstacle_left, v.goal) {
+            return State::Finished(Outcome::Unreachable);
+        }
+        let mut round = c;
+        round.turn_round();
+        self.circuit = Some(round);
+        self.lap.clear();
+        self.lap.push(v.pose.position());
+        State::AvoidTurn { turned: 0.0 }
+    }
 }
 
 #[cfg(test)]

@@ -18,9 +18,9 @@ pub struct Reach {
     pub strip_half_width: f64,
     /// Half the body length: the body's front edge.
     pub half_length: f64,
-    /// Half-width of the corridor a straight run needs (body + [`PASS_MARGIN`]).
+    /// Half-width of the corridor a straight run needs (body + `PASS_MARGIN`).
     pub pass_half_width: f64,
-    /// Clearance a place to turn needs (half-diagonal + [`ROTATE_MARGIN`]).
+    /// Clearance a place to turn needs (half-diagonal + `ROTATE_MARGIN`).
     pub turn_radius: f64,
     /// Sensor range.
     pub sensor_range: f64,
@@ -67,7 +67,7 @@ impl Reach {
         self.inner_sweep(pose, points, false)
     }
 
-    /// How far the body, with [`PASS_MARGIN`] each side, can drive ahead
+    /// How far the body, with `PASS_MARGIN` each side, can drive ahead
     /// before it meets a point, capped where the corridor leaves the sensor
     /// range: the way is free to T when this is at least d(X, T).
     pub fn pass_distance(&self, pose: &Pose, points: &[Point]) -> f64 {

@@ -1,0 +1,171 @@
+//! One function per [`State`]: align, go to goal, and the boundary
+//! following's avoid-turn, straight segment and approach-turn. Each returns
+//! the [`Step`] with the state it leads to; `decide` applies it.
+
+use alloc::vec::Vec;
+use core::f64::consts::PI;
+
+use crate::action::{Event, Mode, Outcome};
+use crate::algorithms::go_to_goal::ALIGN_TOLERANCE;
+use crate::algorithms::{Circuit, LeaveView, Transition};
+use crate::geom::Side;
+
+use super::{DRIVE_TOLERANCE, PolylineBug, State, Step, Toward, View};
+
+impl PolylineBug {
+    /// The leave check and lap bookkeeping of the boundary following,
+    /// then the current state's logic; the returned step carries the state
+    /// that both lead to.
+    pub(super) fn decide_state(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
+        let mut state = self.state;
+        if matches!(
+            state,
+            State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. }
+        ) && let Some(c) = self.circuit
+        {
+            if self.leave_holds(v, &c) {
+                events.push(Event::Leave(v.pose.position()));
+                self.last_leave_distance = v.d_goal;
+                self.circuit = None;
+                state = State::Align;
+            } else if self.lap_closed(v) {
+                state = self.close_lap(v, c);
+            }
+        }
+        match (state, self.circuit) {
+            (State::Align, _) => self.align(v),
+            (State::GoToGoal, _) => self.go_to_goal(v, events),
+            (State::AvoidTurn { turned }, Some(c)) => self.avoid_turn(v, c, turned),
+            (State::Straight { walked }, Some(_)) => self.straight_segment(v, walked),
+            (State::ApproachTurn { turned }, Some(c)) => self.approach_turn(v, c, turned),
+            // Boundary following always has its circuit; without one, head
+            // for the goal again.
+            (State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. }, None) => {
+                Transition::Enter(State::Align)
+            }
+            (State::Finished(_), _) => Transition::Enter(state),
+        }
+    }
+
+    /// Align-turn toward T; aligned, go to goal. A refused turn is stuck.
+    pub(super) fn align(&self, v: &View) -> Step {
+        if libm::fabs(v.goal_error) <= ALIGN_TOLERANCE {
+            return Transition::Enter(State::GoToGoal);
+        }
+        let angle = v.goal_error.clamp(-self.max_turn, self.max_turn);
+        match self.turn(&v.pose, angle, Mode::Align) {
+            Some(act) => Transition::Act(act, State::Align),
+            None => Transition::Enter(State::Finished(Outcome::Stuck)),
+        }
+    }
+
+    pub(super) fn go_to_goal(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
+        if libm::fabs(v.goal_error) > DRIVE_TOLERANCE {
+            return Transition::Enter(State::Align);
+        }
+        let Toward { pass, go } = v.toward.unwrap_or(Toward { pass: 0.0, go: 0.0 });
+        if v.d_goal <= pass
+            && let Some(act) = self.straight(&v.pose, v.d_goal.min(self.step), Mode::GoToGoal)
+        {
+            return Transition::Act(act, State::GoToGoal);
+        }
+        if go > self.contact_slack()
+            && let Some(act) = self.straight(&v.pose, go.min(self.step), Mode::GoToGoal)
+        {
+            return Transition::Act(act, State::GoToGoal);
+        }
+        events.push(Event::Hit(v.pose.position()));
+        self.start_following(v);
+        Transition::Enter(State::AvoidTurn { turned: 0.0 })
+    }
+
+    /// Hit point H: the obstacle's side decides the avoid-turn (obstacle
+    /// left → turn right), fixed with the approach direction until L.
+    fn start_following(&mut self, v: &View) {
+        let (l, r) = (v.left, v.right);
+        let obstacle_left = if libm::fabs(l.0 - r.0) > 1e-9 {
+            l.0 < r.0
+        } else if l.1 != r.1 {
+            // Ties (a wall met square on) go by the number of points, then
+            // away from the side the scan finds more closed in, then right.
+            l.1 > r.1
+        } else {
+            v.open.0 <= v.open.1
+        };
+        let obstacle = if obstacle_left { Side::Left } else { Side::Right };
+        self.circuit = Some(Circuit::new(v.pose.position(), v.goal, obstacle));
+        self.lap.clear();
+        self.lap.push(v.pose.position());
+    }
+
+    pub(super) fn avoid_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
+        let full = 2.0 * PI;
+        if !v.outer_hit || (turned >= full && !v.contact) {
+            return Transition::Enter(State::Straight { walked: 0.0 });
+        }
+        if turned >= 2.0 * full {
+            return Transition::Enter(State::Finished(Outcome::Stuck));
+        }
+        let angle = c.avoid_side().sign() * self.max_turn;
+        match self.turn(&v.pose, angle, Mode::AvoidTurn) {
+            Some(act) => Transition::Act(
+                act,
+                State::AvoidTurn {
+                    turned: turned + self.max_turn,
+                },
+            ),
+            None => Transition::Enter(State::Finished(Outcome::Stuck)),
+        }
+    }
+
+    pub(super) fn straight_segment(&mut self, v: &View, walked: f64) -> Step {
+        if v.contact {
+            return Transition::Enter(State::AvoidTurn { turned: 0.0 });
+        }
+        let left = self.straight_distance - walked;
+        if left <= 1e-12 {
+            return Transition::Enter(State::ApproachTurn { turned: 0.0 });
+        }
+        let d = self.step.min(left).min(v.free);
+        match self.straight(&v.pose, d, Mode::Straight) {
+            Some(act) => Transition::Act(act, State::Straight { walked: walked + d }),
+            None => Transition::Enter(State::AvoidTurn { turned: 0.0 }),
+        }
+    }
+
+    pub(super) fn approach_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
+        if v.contact {
+            return Transition::Enter(State::AvoidTurn { turned: 0.0 });
+        }
+        let remaining = self.approach_angle - turned;
+        if remaining <= 1e-12 {
+            return Transition::Enter(State::Straight { walked: 0.0 });
+        }
+        let sign = c.approach_side().sign();
+        let angle = self.max_turn.min(remaining);
+        match self.turn(&v.pose, sign * angle, Mode::ApproachTurn) {
+            Some(act) => Transition::Act(act, State::ApproachTurn { turned: turned + angle }),
+            None => Transition::Enter(State::Straight { walked: 0.0 }),
+        }
+    }
+
+    /// The leave condition at X, measured toward T (module docs): the
+    /// shared VisBug-or-DistBug rule on the straight line to T, with F the
+    /// corridor for VisBug and go for DistBug; never while T lies outside
+    /// `LEAVE_CONE` of the heading.
+    pub(super) fn leave_holds(&self, v: &View, c: &Circuit) -> bool {
+        let Some(Toward { pass, go }) = v.toward else {
+            return false;
+        };
+        self.leave.holds(&LeaveView {
+            position: v.pose.position(),
+            goal: v.goal,
+            goal_distance: v.d_goal,
+            path: v.d_goal,
+            sight: pass,
+            reach: go,
+            hit_distance: c.hit_distance,
+            last_leave_distance: self.last_leave_distance,
+        })
+    }
+}

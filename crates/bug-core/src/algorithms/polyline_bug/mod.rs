@@ -1,0 +1,391 @@
+//! Polyline Bug (折线 BUG), patent CN 104020674 A, paragraphs \[0118\]–\[0122\]:
+//! Bug-family navigation for a car with a physical size and a range sensor
+//! that sees less than 360°. It moves only by straight lines and rotations
+//! on the spot, so its path is a polyline and no step both moves and turns.
+//!
+//! Entry points: [`PolylineBug`], a state machine over [`State`] with a pure
+//! `decide` (same perceptions in, same decisions out), and [`Reach`], the
+//! distances it reads off the sensed points.
+//!
+//! # The five antennae (三类五个虚拟触角)
+//! The patent's figure 12a is lost; our reading, in the car frame (x ahead,
+//! y left, origin at the body centre), in the order of `antennae()`:
+//! 0. [`INNER`], Dscs: the half-disc of `small_arc_radius` (24) ahead;
+//! 1. [`OUTER`], Dscb: the half-disc of `large_arc_radius` (26) ahead;
+//! 2. [`FRONT`]: the rectangle `rect_length` (80) × `rect_width` (52, the
+//!    Dscb diameter) ahead, the near part of the strip in which F is
+//!    measured (drawn; F itself comes from the scan, out to the range);
+//! 3. [`FRONT_LEFT`] and 4. [`FRONT_RIGHT`]: its two halves. At a hit
+//!    point, the half whose nearest point is nearer holds the obstacle.
+//!
+//! # Distances ([`Reach`])
+//! - **F**, the free distance (可自由行走的距离): how far the car can drive
+//!   ahead before Dscs touches a sensed point of the strip |y| ≤
+//!   `rect_width`/2 (a point (x, y) enters the pushed half-disc after
+//!   x − √(r_s² − y²)), capped at `sensor_range` − r_s. Boundary
+//!   following walks by it.
+//! - **pass**: how far the body, `PASS_MARGIN` wider on each side, can
+//!   drive ahead. "D(X,T) ≤ F, the way is free" is read with it: T is in
+//!   sight and the body fits all the way to it.
+//! - **go**: how far go-to-goal drives before its hit point. That is the
+//!   farthest place ahead where the car has room to turn (no sensed point
+//!   within the half-diagonal + `ROTATE_MARGIN`), before Dscs touches
+//!   an obstacle *in the body's path*. Dscs brushing the sides of a gap the
+//!   body fits through does not stop the car, but it never stops where it
+//!   could not turn.
+//!
+//! # Leave condition (脱离条件)
+//! Checked on every cycle of boundary following in which T lies within
+//! `LEAVE_CONE` of the heading, with pass and go measured along the
+//! direction to T. At X, with the current hit point H and the previous
+//! leave point L(n−1), the car leaves when
+//! - **VisBug**: pass ≥ d(X, T): T is in sight and the straight way to it
+//!   is free (Lumelsky & Skewis, "Incorporating range sensing in the robot
+//!   navigation function", IEEE Trans. SMC 20(5), 1990: leave the boundary
+//!   for a visible point of the way to the target), or
+//! - **DistBug**: go > 0 and d(X, T) − go ≤ d(H, T) − `leave_margin`: the
+//!   free way toward T ends at least `leave_margin` closer to T than H
+//!   (Kamon & Rivlin, "Sensory-based motion planning with global proofs",
+//!   IEEE Trans. Robotics and Automation 13(6), 1997; `leave_margin` is
+//!   their Step);
+//!
+//! and in both cases d(X, T) ≤ d(L(n−1), T) − `leave_margin`. Every leave
+//! point is then a margin closer to T than the one before, so there are
+//! at most d(S, T) / `leave_margin` of them and hit and leave points cannot
+//! cycle. H itself never qualifies: go = 0 there.
+//!
+//! # Lap closure and `unreachable`
+//! The car records its path from H. When it comes back within
+//! `large_arc_radius` of H after having been more than twice that far,
+//! with no leave in between, it has closed a lap (Bug-family
+//! completeness). The lap is believed only if it separates the car from T
+//! (module `lap`): T inside the loop when the loop goes round the obstacle,
+//! outside when it goes round the inside of an enclosure. Then the run
+//! ends `unreachable`. A loop that does neither means the follower slipped
+//! to a neighbouring obstacle across a gap near the Dscs diameter. The car
+//! then turns round and follows the other way once; a second closed lap
+//! ends the run `unreachable` all the same, so the run is bounded.
+//!
+//! # Safety
+//! Straight steps never exceed F (boundary following) or go (go-to-goal),
+//! so Dscs never takes in a point ahead in the body's path, and the body
+//! keeps `PASS_MARGIN` from the sides of any gap it runs through. A
+//! rotation changes no distance to the body centre, and every place where
+//! the car turns has no point within the half-diagonal + `ROTATE_MARGIN`:
+//! a rotation cannot sweep the body onto anything, not even in the
+//! sensor's blind rear half. A guard checks every planned pose once more
+//! against the sensed points near the car (remembered while within reach,
+//! so the blind side is covered too) and refuses a step that would bring
+//! the body within `GUARD_MARGIN` of one. This reasoning assumes the
+//! sensor sees at least the front half-plane (`fov_deg` ≥ 180) at 1° or
+//! finer.
+//!
+//! # The patent's loop (\[0122\]) sentence by sentence, and the code
+//! | patent | code |
+//! |---|---|
+//! | from S, if not aligned with T, rotate on the spot until aligned (对准转向) | [`State::Align`], `align` |
+//! | then go straight toward T (对准目标前进) | [`State::GoToGoal`], `go_to_goal` |
+//! | D(X,T) ≤ F: the way is free, walk straight to T | `go_to_goal`: `d_goal <= pass` |
+//! | D(X,T) > F: when Dscs touches the obstacle, stop: hit point H | `go_to_goal`: `go` used up → [`Event::Hit`], `start_following` |
+//! | avoid-turn (避开转向): obstacle left of straight ahead → turn right, right → left | `start_following`: [`FRONT_LEFT`] vs [`FRONT_RIGHT`] |
+//! | when Dscb just stops seeing the obstacle, stop turning; walk straight away from it | `avoid_turn`: `!outer_hit` → [`State::Straight`] |
+//! | until the walked distance reaches a threshold, then approach-turn (接近转向) | `straight_segment`: `straight_distance` → [`State::ApproachTurn`] |
+//! | the turn direction is global from H to L, the opposite of the avoid-turn | [`Circuit::obstacle`]: avoid-turns to [`Circuit::avoid_side`], approach-turns to [`Circuit::approach_side`] |
+//! | if during the approach-turn the leave condition holds: leave (L), go straight for T | `decide_state`: `leave_holds` → [`Event::Leave`], [`State::Align`] → [`State::GoToGoal`] |
+//! | if not, but the turned angle reaches a threshold, walk straight again | `approach_turn`: `approach_angle_deg` → [`State::Straight`] |
+//! | if Dscs touches an obstacle while walking straight, avoid-turn again | `straight_segment`: `contact` → [`State::AvoidTurn`] |
+//! | if the straight walk reaches its threshold without contact, approach-turn again | `straight_segment` → [`State::ApproachTurn`] |
+//! | the algorithm ends when the car reaches T | the simulation's goal check |
+//!
+//! # The files and the one way to change state
+//! `follow.rs` holds one function per [`State`]; `view.rs` the perception
+//! of one cycle and the guard; `lap.rs` lap closure; `reach.rs` the
+//! distances. The boundary following is a shared [`Circuit`], the sensed
+//! points near the car a shared [`PointMemory`] (one per `MEMORY_CELL`
+//! square), the leave condition the shared [`VisOrDist`] rule. Each state
+//! function returns a [`Transition`] carrying the next state; `decide`
+//! applies it ([`Transition::apply`]), and nothing else writes the state.
+//!
+//! # Where the patent is silent (our reading)
+//! - The leave condition is checked on every cycle of the circumnavigation
+//!   while T is near the heading, not only during approach-turns. An
+//!   approach-turn is where the heading swings past T, and these checks
+//!   include those moments; DistBug checks continuously. Since the heading
+//!   is then up to `LEAVE_CONE` off T, the car align-turns before it goes.
+//! - Go-to-goal's hit rule uses go (above), so a straight run can take a
+//!   gap narrower than the Dscs diameter when the body fits; a literal
+//!   "stop at any Dscs contact" never passes a gap under 2·r_s = 48.
+//! - The avoid-turn side is fixed from H to L like the approach side, so
+//!   the obstacle stays on one side. A square-on hit (both halves equally
+//!   near and full) turns toward the half of the scan with the longer
+//!   ranges, then right.
+//! - A Dscs contact during an approach-turn ends it with an avoid-turn, as
+//!   a contact while walking straight does.
+//! - An avoid-turn that finds no heading clearing Dscb in a full turn
+//!   takes the first heading that clears Dscs. After a second full turn
+//!   the run ends `stuck`, as it does when the guard refuses an align- or
+//!   avoid-turn. A refused approach-turn walks straight instead.
+//! - Thresholds: `straight_distance` (20), `approach_angle_deg` (90) and
+//!   `leave_margin` (1) keep their defaults from params. A margin of 1 is
+//!   more than the contact slack (a quarter step), so H never qualifies
+//!   as a leave point.
+
+use alloc::vec::Vec;
+use core::f64::consts::PI;
+
+use crate::action::{Algorithm, Decision, Mode, Needs, Outcome, Perception};
+use crate::algorithms::{Circuit, DistBug, PointMemory, Progress, Transition, VisOrDist};
+use crate::antenna::{Antenna, AntennaShape, detect};
+use crate::collision::Body;
+use crate::drive::Motion;
+use crate::geom::Point;
+use crate::params::Params;
+
+mod follow;
+mod lap;
+mod reach;
+#[cfg(test)]
+mod tests;
+mod view;
+
+pub use reach::Reach;
+use view::{Toward, View};
+
+/// Index of Dscs, the inner half-disc antenna.
+pub const INNER: usize = 0;
+/// Index of Dscb, the outer half-disc antenna.
+pub const OUTER: usize = 1;
+/// Index of the front rectangle.
+pub const FRONT: usize = 2;
+/// Index of the front rectangle's left half.
+pub const FRONT_LEFT: usize = 3;
+/// Index of the front rectangle's right half.
+pub const FRONT_RIGHT: usize = 4;
+
+/// Heading error up to which go-to-goal keeps driving instead of
+/// re-aligning (floating-point drift along a straight line stays far below).
+pub(crate) const DRIVE_TOLERANCE: f64 = 1e-6;
+
+/// Clearance the guard keeps between the body and any sensed point.
+pub(crate) const GUARD_MARGIN: f64 = 0.5;
+
+/// Largest angle between the heading and the direction to T at which the
+/// leave condition is checked: the strip toward T then lies in the sensor's
+/// view but for a sliver beside the car (covered by the remembered points).
+pub(crate) const LEAVE_CONE: f64 = PI / 6.0;
+
+/// Spacing of the recorded lap path.
+pub(crate) const LAP_SPACING: f64 = 1.0;
+
+/// Side of the squares in which one remembered point stands for all the
+/// sensed points (a fraction of `GUARD_MARGIN`).
+pub(crate) const MEMORY_CELL: f64 = 0.25;
+
+/// Clearance each side of the body in the corridor a straight run needs.
+pub(crate) const PASS_MARGIN: f64 = 2.0;
+
+/// A place where the car may stop and turn has no sensed point within the
+/// body's half-diagonal plus this (the guard margin and the sensor's
+/// sampling of a boundary between two rays).
+pub(crate) const ROTATE_MARGIN: f64 = 1.0;
+
+/// Decisions one cycle may chain (state changes that move nothing) before
+/// it must produce a motion; more means the states refuse every motion.
+const MAX_TRANSITIONS: usize = 8;
+
+/// The algorithm's phase (the patent's modes).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum State {
+    /// Rotating on the spot toward T (对准转向, align-turn).
+    Align,
+    /// Driving straight toward T (对准目标前进).
+    GoToGoal,
+    /// Boundary following: rotating away from the obstacle (避开转向);
+    /// `turned` radians so far.
+    AvoidTurn {
+        /// Angle turned in this avoid-turn.
+        turned: f64,
+    },
+    /// Boundary following: straight segment; `walked` so far.
+    Straight {
+        /// Distance walked in this segment.
+        walked: f64,
+    },
+    /// Boundary following: rotating back toward the obstacle (接近转向).
+    ApproachTurn {
+        /// Angle turned in this approach-turn.
+        turned: f64,
+    },
+    /// The run is over.
+    Finished(Outcome),
+}
+
+/// One state's decision: a motion with its mode and the next state, or a
+/// state to enter at once.
+type Step = Transition<State, (Motion, Mode)>;
+
+/// Polyline Bug: see the module documentation for the loop and its rules.
+#[derive(Debug, Clone)]
+pub struct PolylineBug {
+    antennae: [Antenna; 5],
+    state: State,
+    circuit: Option<Circuit>,
+    /// d(L(n−1), T); infinite before the first leave.
+    last_leave_distance: f64,
+    /// The path since H (or since the following was turned round), one
+    /// point per `LAP_SPACING`.
+    lap: Vec<Point>,
+    /// Sensed points near the car, one per `MEMORY_CELL` square: what
+    /// the guard and the sliver of the way to T beside the car need.
+    nearby: PointMemory,
+    body: Body,
+    step: f64,
+    max_turn: f64,
+    reach: Reach,
+    lap_radius: f64,
+    straight_distance: f64,
+    approach_angle: f64,
+    /// The leave rule: VisBug or DistBug, both a margin closer to T than
+    /// the last leave point.
+    leave: VisOrDist,
+}
+
+impl PolylineBug {
+    /// A Polyline Bug for `params` (not validated here).
+    pub fn new(params: &Params) -> Self {
+        let (length, width) = (params.rect_length, params.rect_width);
+        let half = width / 2.0;
+        let antenna = |name, shape| Antenna { name, shape };
+        Self {
+            antennae: [
+                antenna(
+                    "Dscs",
+                    AntennaShape::FrontHalfDisc {
+                        radius: params.small_arc_radius,
+                    },
+                ),
+                antenna(
+                    "Dscb",
+                    AntennaShape::FrontHalfDisc {
+                        radius: params.large_arc_radius,
+                    },
+                ),
+                antenna("rect", AntennaShape::front_rectangle(length, width)),
+                antenna(
+                    "rect_left",
+                    AntennaShape::Rectangle {
+                        x_min: 0.0,
+                        x_max: length,
+                        y_min: 0.0,
+                        y_max: half,
+                    },
+                ),
+                antenna(
+                    "rect_right",
+                    AntennaShape::Rectangle {
+                        x_min: 0.0,
+                        x_max: length,
+                        y_min: -half,
+                        y_max: 0.0,
+                    },
+                ),
+            ],
+            state: State::Align,
+            circuit: None,
+            last_leave_distance: f64::INFINITY,
+            lap: Vec::new(),
+            nearby: PointMemory::new(MEMORY_CELL),
+            body: params.body(),
+            step: params.step,
+            max_turn: params.turn_per_step(),
+            reach: Reach::from_params(params),
+            lap_radius: params.large_arc_radius,
+            straight_distance: params.straight_distance,
+            approach_angle: params.approach_angle_deg * PI / 180.0,
+            leave: VisOrDist {
+                dist: DistBug {
+                    margin: params.leave_margin,
+                    min_reach: contact_slack(params.step),
+                },
+                progress: Progress::Both,
+            },
+        }
+    }
+
+    /// The current phase.
+    pub fn state(&self) -> State {
+        self.state
+    }
+
+    /// The boundary following in progress, if any.
+    pub fn circuit(&self) -> Option<Circuit> {
+        self.circuit
+    }
+
+    /// F at or below which Dscs counts as touching: a quarter step, so the
+    /// car stops before a step could carry the antenna onto the point and
+    /// does not creep toward it in ever smaller steps.
+    pub fn contact_slack(&self) -> f64 {
+        contact_slack(self.step)
+    }
+}
+
+/// F at or below which Dscs counts as touching, for a step of `step`
+/// ([`PolylineBug::contact_slack`]).
+fn contact_slack(step: f64) -> f64 {
+    0.25 * step
+}
+
+impl Algorithm for PolylineBug {
+    fn name(&self) -> &'static str {
+        "polyline-bug"
+    }
+
+    fn antennae(&self) -> &[Antenna] {
+        &self.antennae
+    }
+
+    fn needs(&self) -> Needs {
+        Needs {
+            scan: true,
+            antennae: true,
+            tentacles: false,
+        }
+    }
+
+    fn decide(&mut self, p: &Perception<'_>) -> Decision {
+        let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
+        self.remember(&p.pose, points);
+        // A pilot that skipped the antenna block: read them here.
+        let own;
+        let readings = if p.antennae.len() == self.antennae.len() {
+            p.antennae
+        } else {
+            own = detect(&p.pose, points, &self.antennae, &self.body);
+            &own
+        };
+        let view = self.view(p, readings);
+        let mut events = Vec::new();
+        for _ in 0..MAX_TRANSITIONS {
+            if let State::Finished(outcome) = self.state {
+                return Decision {
+                    events,
+                    ..Decision::finish(outcome)
+                };
+            }
+            let step = self.decide_state(&view, &mut events);
+            if let Some((motion, mode)) = step.apply(&mut self.state) {
+                return Decision {
+                    events,
+                    ..Decision::new(motion, mode)
+                };
+            }
+        }
+        let stuck: Step = Transition::Enter(State::Finished(Outcome::Stuck));
+        stuck.apply(&mut self.state);
+        Decision {
+            events,
+            ..Decision::finish(Outcome::Stuck)
+        }
+    }
+}
