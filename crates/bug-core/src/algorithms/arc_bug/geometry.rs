@@ -8,7 +8,7 @@ use crate::drive::Motion;
 use crate::geom::{Point, Pose, Side, distance, vector_heading, wrap_angle};
 use crate::tentacle::{Tentacle, free_length_local};
 
-use super::*;
+use super::{ArcBug, STRAIGHT_RADIUS, View};
 
 impl ArcBug {
     /// Free length along the straight line ahead for the planning body.

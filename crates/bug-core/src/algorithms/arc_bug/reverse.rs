@@ -27,7 +27,8 @@ use crate::drive::Motion;
 use crate::geom::{Point, Pose, Side};
 use crate::tentacle::Tentacle;
 
-use super::*;
+use super::{ArcBug, Choice, Flow, REVERSE_SAMPLE, State, View};
+use crate::algorithms::Transition;
 
 impl ArcBug {
     /// No avoid tentacle passes and there is no room ahead: the freest

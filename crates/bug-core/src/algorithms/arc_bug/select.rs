@@ -27,7 +27,8 @@ use crate::drive::{Motion, drive};
 use crate::geom::{Point, Pose, Side};
 use crate::tentacle::free_length_local;
 
-use super::*;
+use super::geometry::car_path_to_point;
+use super::{ArcBug, Choice, View};
 
 impl ArcBug {
     /// Whether a Drecs contact is a wall: sensed points on one side only,

@@ -8,8 +8,9 @@ use crate::action::{Event, Mode, Outcome};
 use crate::drive::Motion;
 use crate::geom::{Point, Pose, distance, wrap_angle};
 
-use super::*;
+use super::{ArcBug, Choice, Flow, State, View};
 use crate::algorithms::LeaveView;
+use crate::algorithms::{Circuit, Transition};
 
 impl ArcBug {
     /// g(m): the straight leg's length (module documentation).

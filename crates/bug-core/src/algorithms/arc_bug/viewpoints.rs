@@ -6,7 +6,7 @@ use alloc::vec::Vec;
 use crate::geom::{Point, Pose, distance, vector_heading, wrap_angle};
 use crate::maxrange::Scan;
 
-use super::*;
+use super::{ArcBug, SEEN_MARGIN, VIEWPOINT_CAP, VIEWPOINT_SPACING, VIEWPOINT_TURN};
 
 /// One scan kept for [`ArcBug::seen`]: where it was taken from and how far
 /// each ray went, so the space each ray crossed is known to be free.

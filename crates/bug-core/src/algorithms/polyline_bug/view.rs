@@ -8,7 +8,7 @@ use crate::antenna::AntennaReading;
 use crate::drive::Motion;
 use crate::geom::{Point, Pose, distance, vector_heading, wrap_angle};
 
-use super::*;
+use super::{FRONT_LEFT, FRONT_RIGHT, GUARD_MARGIN, INNER, LEAVE_CONE, OUTER, PolylineBug};
 
 /// What one cycle's perception says, computed once.
 #[derive(Debug, Clone, Copy)]
