@@ -5,8 +5,8 @@
 
 use std::collections::HashMap;
 
-use bug_core::io::load_scen;
 use crate::common::*;
+use bug_core::io::load_scen;
 
 const SCEN: [&str; 4] = [
     "arena.map.scen",

@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use bug_core::io::{load_image_map, load_map_file, load_movingai_map, load_ros_map};
 use crate::common::*;
+use bug_core::io::{load_image_map, load_map_file, load_movingai_map, load_ros_map};
 use image::{GrayImage, Luma, RgbImage};
 
 /// A 5 × 3 picture: black = obstacle.

@@ -4,9 +4,9 @@
 
 use alloc::collections::VecDeque;
 
+use crate::common::*;
 use bug_core::io::load_map_file;
 use bug_core::prelude::*;
-use crate::common::*;
 
 /// A scan of the square room [0, 10] × [0, 10] (world units) from (x, y),
 /// heading 0, by a 360° laser of 720 beams: each beam ends on the nearest
