@@ -40,6 +40,7 @@ fn assert_piecewise_straight(trace: &Trace) {
             }
             Mode::GoToGoal | Mode::Straight => assert!(!turned, "step {}: {} turned", w[1].step, w[1].mode.name()),
             Mode::Stopped => assert!(!moved && !turned, "step {}: stopped but changed", w[1].step),
+            other => panic!("step {}: polyline Bug has no mode {}", w[1].step, other.name()),
         }
     }
 }

@@ -20,6 +20,7 @@ use crate::tentacle::{TentaclePrediction, TentacleSet};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum Mode {
     /// Rotating on the spot toward the goal (align-turn).
     Align,
@@ -67,6 +68,7 @@ impl Mode {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "snake_case"))]
+#[non_exhaustive]
 pub enum Outcome {
     /// The reference point reached the goal within tolerance.
     Goal,
@@ -95,6 +97,7 @@ impl Outcome {
 
 /// A notable point of the run.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum Event {
     /// Hit point H (相遇点): boundary following starts here.
     Hit(Point),

@@ -328,6 +328,8 @@ impl Session {
                 Event::Leave(l) => EventMessage::Leave {
                     point: [l.x / k, l.y / k],
                 },
+                // An event kind this protocol version does not carry.
+                _ => continue,
             });
         }
         let motion = if decision.finish.is_some() {
