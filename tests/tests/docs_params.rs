@@ -8,7 +8,7 @@
 //! BUGSIM_WRITE_DOCS=1 cargo test -p bug-tests --test docs_params
 //! ```
 
-use std::fmt::Write as _;
+use core::fmt::Write as _;
 
 use bug_core::params::{CROSS_RULES, PARAM_TABLE, ParamGroup};
 use bug_tests::repo_root;

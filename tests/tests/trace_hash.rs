@@ -15,8 +15,10 @@
 //! Recording rewrites the rows of the runs the test ran (each test function
 //! owns its rows) and keeps the others.
 
-use std::collections::BTreeMap;
-use std::fmt::Write as _;
+extern crate alloc;
+
+use alloc::collections::BTreeMap;
+use core::fmt::Write as _;
 use std::path::PathBuf;
 use std::sync::Mutex;
 

@@ -96,10 +96,10 @@
 //! | patent | code |
 //! |---|---|
 //! | from S, align with T, then go straight to it | [`State::GoToGoal`]: pursuit arc, then straight |
-//! | when Drecs touches an obstacle: stop walking straight, hit point H | `go_to_goal`: `contact` or `turn_room` → [`Event::Hit`] |
+//! | when Drecs touches an obstacle: stop walking straight, hit point H | `go_to_goal`: `contact` or `turn_room` → [`Event::Hit`](crate::action::Event::Hit) |
 //! | avoid-turn on the minimum-radius tentacle, away from the obstacle side (left → turn right) | [`State::AvoidTurn`]: tightest passable tentacle on [`Circuit::avoid_side`] |
 //! | until Drecb just stops seeing the obstacle, or that direction can no longer pass | `avoid_turn`: `!outer.hit` (and room ahead) → [`State::Straight`]; none passable → straight |
-//! | walk straight until g(m), or until the leave condition holds (then go straight for T) | [`State::Straight`]: `travelled ≥ target`; `leave_holds` → [`Event::Leave`] |
+//! | walk straight until g(m), or until the leave condition holds (then go straight for T) | [`State::Straight`]: `travelled ≥ target`; `leave_holds` → [`Event::Leave`](crate::action::Event::Leave) |
 //! | approach-turn on the minimum-radius tentacle, opposite to the avoid-turn | [`State::ApproachTurn`]: tightest passable tentacle on [`Circuit::approach_side`] |
 //! | until Drecs meets an obstacle (avoid-turn again) … | `approach_turn`: `contact` → [`State::AvoidTurn`] |
 //! | … or the car is aligned with T and the leave condition holds (go to T) | `approach_turn`: `leave_holds` → [`State::GoToGoal`] |

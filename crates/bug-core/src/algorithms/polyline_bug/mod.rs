@@ -86,12 +86,12 @@
 //! | from S, if not aligned with T, rotate on the spot until aligned (对准转向) | [`State::Align`], `align` |
 //! | then go straight toward T (对准目标前进) | [`State::GoToGoal`], `go_to_goal` |
 //! | D(X,T) ≤ F: the way is free, walk straight to T | `go_to_goal`: `d_goal <= pass` |
-//! | D(X,T) > F: when Dscs touches the obstacle, stop: hit point H | `go_to_goal`: `go` used up → [`Event::Hit`], `start_following` |
+//! | D(X,T) > F: when Dscs touches the obstacle, stop: hit point H | `go_to_goal`: `go` used up → [`Event::Hit`](crate::action::Event::Hit), `start_following` |
 //! | avoid-turn (避开转向): obstacle left of straight ahead → turn right, right → left | `start_following`: [`FRONT_LEFT`] vs [`FRONT_RIGHT`] |
 //! | when Dscb just stops seeing the obstacle, stop turning; walk straight away from it | `avoid_turn`: `!outer_hit` → [`State::Straight`] |
 //! | until the walked distance reaches a threshold, then approach-turn (接近转向) | `straight_segment`: `straight_distance` → [`State::ApproachTurn`] |
 //! | the turn direction is global from H to L, the opposite of the avoid-turn | [`Circuit::obstacle`]: avoid-turns to [`Circuit::avoid_side`], approach-turns to [`Circuit::approach_side`] |
-//! | if during the approach-turn the leave condition holds: leave (L), go straight for T | `decide_state`: `leave_holds` → [`Event::Leave`], [`State::Align`] → [`State::GoToGoal`] |
+//! | if during the approach-turn the leave condition holds: leave (L), go straight for T | `decide_state`: `leave_holds` → [`Event::Leave`](crate::action::Event::Leave), [`State::Align`] → [`State::GoToGoal`] |
 //! | if not, but the turned angle reaches a threshold, walk straight again | `approach_turn`: `approach_angle_deg` → [`State::Straight`] |
 //! | if Dscs touches an obstacle while walking straight, avoid-turn again | `straight_segment`: `contact` → [`State::AvoidTurn`] |
 //! | if the straight walk reaches its threshold without contact, approach-turn again | `straight_segment` → [`State::ApproachTurn`] |
