@@ -14,8 +14,10 @@
 
 mod distance;
 mod edit;
+mod frame;
 
 pub use edit::GridEdit;
+pub(crate) use frame::grid_frame_accessors;
 
 use alloc::vec;
 use alloc::vec::Vec;
@@ -148,25 +150,7 @@ impl OccupancyGrid {
         Self::from_cells(w, h, 1.0, Vector::zeros(), cells)
     }
 
-    /// Width in cells.
-    pub fn width(&self) -> u32 {
-        self.width
-    }
-
-    /// Height in cells.
-    pub fn height(&self) -> u32 {
-        self.height
-    }
-
-    /// Side of one cell in world units.
-    pub fn cell_size(&self) -> f64 {
-        self.cell_size
-    }
-
-    /// World position of the bottom-left corner.
-    pub fn origin(&self) -> Vector {
-        self.origin
-    }
+    grid_frame_accessors!();
 
     /// World width of the map.
     pub fn world_width(&self) -> f64 {
@@ -195,31 +179,6 @@ impl OccupancyGrid {
     pub fn is_occupied_at(&self, p: Point) -> bool {
         let (c, r) = self.cell_of(p);
         self.is_occupied(c, r)
-    }
-
-    /// Row-major index of (col, row), or `None` outside the grid.
-    pub fn index(&self, col: i64, row: i64) -> Option<usize> {
-        if col < 0 || row < 0 || col >= i64::from(self.width) || row >= i64::from(self.height) {
-            return None;
-        }
-        usize::try_from(row * i64::from(self.width) + col).ok()
-    }
-
-    /// The (col, row) of the cell containing a world point (may lie outside).
-    pub fn cell_of(&self, p: Point) -> (i64, i64) {
-        let u = (p.x - self.origin.x) / self.cell_size;
-        let v = (p.y - self.origin.y) / self.cell_size;
-        let col = libm::floor(u) as i64;
-        let row_from_bottom = libm::floor(v) as i64;
-        (col, i64::from(self.height) - 1 - row_from_bottom)
-    }
-
-    /// World centre of cell (col, row).
-    pub fn cell_center(&self, col: i64, row: i64) -> Point {
-        Point::new(
-            self.origin.x + (col as f64 + 0.5) * self.cell_size,
-            self.origin.y + ((i64::from(self.height) - row) as f64 - 0.5) * self.cell_size,
-        )
     }
 
     /// Whether a world point lies inside the map rectangle.

@@ -11,7 +11,7 @@ use alloc::vec::Vec;
 use super::walk::Geometry;
 use super::{BeamFan, Bounds, CellCounts, CellState, LogOddsParams, MAX_CELLS, MAX_SIDE, MappingError, scan_transform};
 use crate::geom::{Point, SimilarityTransform, Vector, heading_vector};
-use crate::map::{MapError, OccupancyGrid};
+use crate::map::{MapError, OccupancyGrid, grid_frame_accessors};
 use crate::maxrange::Scan;
 
 /// An occupancy grid of log-odds that scans are fused into.
@@ -97,25 +97,7 @@ impl LogOddsGrid {
         Self::new(grow(map.width()), grow(map.height()), s, origin, params)
     }
 
-    /// Width in cells.
-    pub fn width(&self) -> u32 {
-        self.width
-    }
-
-    /// Height in cells.
-    pub fn height(&self) -> u32 {
-        self.height
-    }
-
-    /// Side of one cell in world units.
-    pub fn cell_size(&self) -> f64 {
-        self.cell_size
-    }
-
-    /// World position of the bottom-left corner.
-    pub fn origin(&self) -> Vector {
-        self.origin
-    }
+    grid_frame_accessors!();
 
     /// The increments and thresholds.
     pub fn params(&self) -> &LogOddsParams {
@@ -134,29 +116,6 @@ impl LogOddsGrid {
             cell_size: self.cell_size,
             origin: self.origin,
         }
-    }
-
-    /// Row-major index of (col, row), or `None` outside the grid.
-    pub fn index(&self, col: i64, row: i64) -> Option<usize> {
-        if col < 0 || row < 0 || col >= i64::from(self.width) || row >= i64::from(self.height) {
-            return None;
-        }
-        usize::try_from(row * i64::from(self.width) + col).ok()
-    }
-
-    /// The (col, row) of the cell containing a world point (may lie outside).
-    pub fn cell_of(&self, p: Point) -> (i64, i64) {
-        let col = libm::floor((p.x - self.origin.x) / self.cell_size) as i64;
-        let from_bottom = libm::floor((p.y - self.origin.y) / self.cell_size) as i64;
-        (col, i64::from(self.height) - 1 - from_bottom)
-    }
-
-    /// World centre of cell (col, row).
-    pub fn cell_center(&self, col: i64, row: i64) -> Point {
-        Point::new(
-            self.origin.x + (col as f64 + 0.5) * self.cell_size,
-            self.origin.y + ((i64::from(self.height) - row) as f64 - 0.5) * self.cell_size,
-        )
     }
 
     /// Log-odds of cell `index`.
