@@ -51,23 +51,10 @@ fn measure(budget: Duration, mut work: impl FnMut() -> u64) -> f64 {
     rates[2]
 }
 
-/// Deterministic free poses (a 64-bit LCG, as in the raycast bench).
-fn free_poses(map: &OccupancyGrid, n: usize) -> Vec<Pose> {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut poses = Vec::with_capacity(n);
-    while poses.len() < n {
-        let p = Point::new(next() * map.world_width(), next() * map.world_height());
-        if !map.is_occupied_at(p) {
-            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * core::f64::consts::TAU));
-        }
-    }
-    poses
+/// The poses both throughput figures cast from: `bugsim bench` and the
+/// raycast bench use the same seed, so their numbers compare.
+fn free_poses(map: &bug_core::map::OccupancyGrid, n: usize) -> Vec<Pose> {
+    map.sample_free_poses(n, 0x9E37_79B9_7F4A_7C15)
 }
 
 fn rays_per_s(map: &OccupancyGrid, budget: Duration) -> f64 {

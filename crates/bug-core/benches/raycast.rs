@@ -10,23 +10,10 @@ use bug_core::io::load_image_map;
 use bug_core::maxrange::{cast_fan_marching, cast_ray_dda, cast_ray_marching};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
-/// Deterministic free poses (a small LCG; the bench needs no RNG crate).
+/// The poses both throughput figures cast from: `bugsim bench` and the
+/// raycast bench use the same seed, so their numbers compare.
 fn free_poses(map: &bug_core::map::OccupancyGrid, n: usize) -> Vec<Pose> {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut poses = Vec::with_capacity(n);
-    while poses.len() < n {
-        let p = Point::new(next() * map.world_width(), next() * map.world_height());
-        if !map.is_occupied_at(p) {
-            poses.push(Pose::new(p.x, p.y, (next() - 0.5) * core::f64::consts::TAU));
-        }
-    }
-    poses
+    map.sample_free_poses(n, 0x9E37_79B9_7F4A_7C15)
 }
 
 fn bench(c: &mut Criterion) {

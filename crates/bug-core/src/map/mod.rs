@@ -15,6 +15,7 @@
 mod distance;
 mod edit;
 mod frame;
+mod sample;
 
 pub use edit::GridEdit;
 pub(crate) use frame::grid_frame_accessors;
