@@ -18,6 +18,7 @@
 //! Around them: [`geom`] (poses, the patent's similarity transform),
 //! [`map`] (occupancy grid + distance field), [`params`] (defaults,
 //! validation, scenarios), [`sim`] (the loop), [`algorithms`].
+//! [`reach`] tells whether the car can reach the goal at all (EDT + A*).
 //! With the `std` feature, [`io`] reads and writes map files.
 //!
 //! Frames: world X right, Y up, heading θ from +X in (−π, π]; image row 0
@@ -59,6 +60,7 @@ pub mod mapping;
 pub mod maxrange;
 pub mod online;
 pub mod params;
+pub mod reach;
 pub mod sim;
 pub mod tentacle;
 
