@@ -3,6 +3,7 @@
 //! independent overlap checker.
 
 pub mod checker;
+pub mod families;
 pub mod random;
 
 use std::path::{Path, PathBuf};
