@@ -143,12 +143,10 @@ fn parse_numbers(flag: &str, s: &str, n: usize) -> Result<Vec<f64>> {
         .collect()
 }
 
-/// Parses an algorithm name.
+/// Parses an algorithm name (bug-core's `FromStr`, whose message lists the
+/// known names) into the CLI's error type.
 pub fn parse_algorithm(name: &str) -> Result<AlgorithmKind> {
-    AlgorithmKind::from_name(name).ok_or_else(|| {
-        let known: Vec<&str> = AlgorithmKind::ALL.iter().map(|k| k.name()).collect();
-        anyhow!("unknown algorithm '{name}' (known: {})", known.join(", "))
-    })
+    Ok(name.parse::<AlgorithmKind>()?)
 }
 
 /// Writes a text file, naming it on failure.
@@ -156,8 +154,8 @@ pub fn write_text(path: &Path, text: &str) -> Result<()> {
     std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
 }
 
-/// One-line summary of a report.
-pub fn summary_line(map_name: &str, r: &Report) -> String {
+/// The one-line summary of one run's report, as `run` and `demo` print it.
+pub fn report_line(map_name: &str, r: &Report) -> String {
     format!(
         "{} on {}: {} after {} steps, path {:.2} (straight {:.2}), {} hit(s), {} leave(s), min clearance {:.2}",
         r.algorithm,

@@ -1,6 +1,7 @@
 //! Geometry: poses, angle wrapping and the patent's 2-D similarity transform.
 //!
-//! Entry points: [`Pose`], [`wrap_angle`], [`SimilarityTransform`].
+//! Entry points: [`Pose`] on [`Point`]s and [`Vector`]s, [`Side`],
+//! [`wrap_angle`], [`heading_vector`], [`distance`], [`SimilarityTransform`].
 //! All trigonometry goes through `libm`, so one input gives the same bits
 //! natively, on a microcontroller and in wasm.
 
@@ -104,6 +105,13 @@ impl Pose {
     /// True when every field is finite.
     pub fn is_finite(&self) -> bool {
         self.x.is_finite() && self.y.is_finite() && self.theta.is_finite()
+    }
+}
+
+/// The origin, heading along +X (an empty [`Scan`](crate::maxrange::Scan)'s pose).
+impl Default for Pose {
+    fn default() -> Self {
+        Pose::new(0.0, 0.0, 0.0)
     }
 }
 
