@@ -29,6 +29,7 @@
 //! - [`sim`] — the loop that runs the blocks, its pilot, trace and report.
 //! - [`mapping`] — scans taken at known poses fused into an occupancy grid.
 //! - [`online`] — online sensing: the car plans on the map its own scans build.
+//! - [`reach`] — can this body reach T at all, and its shortest path (EDT + A*).
 //! - [`io`] (feature `std`) — map files: pictures, Moving AI, ROS, scan logs.
 //! - [`prelude`] — the types most users need, in one `use`.
 //!
@@ -71,6 +72,7 @@ pub mod mapping;
 pub mod maxrange;
 pub mod online;
 pub mod params;
+pub mod reach;
 pub mod sim;
 pub mod tentacle;
 
