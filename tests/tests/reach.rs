@@ -11,7 +11,9 @@
 //! than the circumdiameter 5) → 4 → Yes; 3 cells (the body width, less than
 //! 5) → 2 → Unsure; 2 cells (narrower than the width) → 1 → No.
 
-use std::collections::{BinaryHeap, VecDeque};
+extern crate alloc;
+
+use alloc::collections::{BinaryHeap, VecDeque};
 
 use bug_core::collision::Body;
 use bug_core::prelude::*;
