@@ -84,7 +84,7 @@ pub fn default_algorithm() -> AlgorithmKind {
 /// The default map, or a free 640 × 400 map should the shipped picture not
 /// decode (it always does; this keeps startup panic-free).
 pub fn default_map() -> OccupancyGrid {
-    load_image_map_bytes(DEFAULT_MAP_PNG, "maps/default.png", 8192)
+    bug_core::io::default_map()
         .or_else(|_| blank_map(640, 400))
         .unwrap_or_else(|_| fallback_map())
 }
