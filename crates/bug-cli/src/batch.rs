@@ -7,16 +7,24 @@
 //! the rows come back in scenario order whatever the job count. `--shard
 //! I/N` keeps the I-th of N contiguous blocks of scenarios, so concatenating
 //! the outputs of shards 0..N in order gives the unsharded output.
+//!
+//! Each scenario's reachability ([`bug_core::reach`]) is computed once, by
+//! the first worker that runs one of its algorithms (a [`OnceLock`] per
+//! scenario: up to ~0.2 s on a 1024² map, so it runs in the pool, not
+//! serially before it), and fills every row's `reachable` and
+//! `optimal_body`.
 
 use core::panic::AssertUnwindSafe;
 use std::io::IsTerminal;
 use std::panic::catch_unwind;
 use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::io::{find_scen_map, load_scen};
 use bug_core::prelude::*;
+use bug_core::reach::ReachReport;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -256,10 +264,10 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         let len = problems.len();
         problems = problems.drain(i * len / n..(i + 1) * len / n).collect();
     }
-    let runs: Vec<(&Problem, AlgorithmKind)> = problems
-        .iter()
-        .flat_map(|p| algorithms.iter().map(move |&k| (p, k)))
+    let runs: Vec<(usize, AlgorithmKind)> = (0..problems.len())
+        .flat_map(|i| algorithms.iter().map(move |&k| (i, k)))
         .collect();
+    let reaches: Vec<OnceLock<Option<ReachReport>>> = problems.iter().map(|_| OnceLock::new()).collect();
     let bar = if std::io::stderr().is_terminal() {
         let bar = ProgressBar::new(runs.len() as u64);
         if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}") {
@@ -276,8 +284,10 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
     let t0 = Instant::now();
     let rows: Vec<Row> = pool.install(|| {
         runs.par_iter()
-            .map(|&(p, k)| {
-                let row = run_one(p, k, &params, args.limit_factor);
+            .map(|&(i, k)| {
+                let p = &problems[i];
+                let reach = *reaches[i].get_or_init(|| p.reach(&params));
+                let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
                 if let Some(b) = &bar {
                     b.inc(1);
                 }

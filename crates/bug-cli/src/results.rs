@@ -1,16 +1,17 @@
 //! Batch results: one [`Row`] per run, written as CSV or JSON lines with the
 //! columns `id,map,algorithm,outcome,steps,path_length,optimal,path_ratio,
-//! hits,leaves,min_clearance,wall_ms` (empty / null where unknown), and the
-//! summary table per algorithm (and per map).
+//! hits,leaves,min_clearance,wall_ms,reachable,optimal_body` (empty / null
+//! where unknown; the last two were appended so readers of the first twelve
+//! keep working), and the summary table per algorithm (and per map).
 
 use core::fmt::Write as _;
 
 use bug_core::prelude::*;
+use bug_core::reach::{ReachReport, Reachable};
 use serde::Serialize;
 
 /// The column names, in order.
-pub const COLUMNS: &str =
-    "id,map,algorithm,outcome,steps,path_length,optimal,path_ratio,hits,leaves,min_clearance,wall_ms";
+pub const COLUMNS: &str = "id,map,algorithm,outcome,steps,path_length,optimal,path_ratio,hits,leaves,min_clearance,wall_ms,reachable,optimal_body";
 
 /// One run of a batch.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -29,7 +30,8 @@ pub struct Row {
     pub path_length: Option<f64>,
     /// Optimal length, world units (Moving AI optimum × cell size), when known.
     pub optimal: Option<f64>,
-    /// path_length / optimal, for runs that reached the goal.
+    /// path_length / optimal (or / optimal_body when the scenario gives no
+    /// optimum), for runs that reached the goal.
     pub path_ratio: Option<f64>,
     /// Hit points.
     pub hits: Option<usize>,
@@ -37,8 +39,16 @@ pub struct Row {
     pub leaves: Option<usize>,
     /// Smallest body–obstacle distance over the run.
     pub min_clearance: Option<f64>,
-    /// Wall-clock time of the run, milliseconds.
+    /// Wall-clock time of the run, milliseconds (the reachability check
+    /// not included).
     pub wall_ms: f64,
+    /// Whether this car can reach the goal (`yes`, `no`, `unsure`; see
+    /// [`bug_core::reach`]); unknown when the check itself failed.
+    pub reachable: Option<&'static str>,
+    /// The car's own shortest path from the reachability check, world units
+    /// (the circumscribed disk's when `yes`, the inscribed one's when
+    /// `unsure`); unknown when `no`.
+    pub optimal_body: Option<f64>,
     /// Why the run is an `error` (printed, not a column).
     #[serde(skip)]
     pub message: Option<String>,
@@ -64,8 +74,29 @@ impl Row {
             leaves: Some(r.leaves.len()),
             min_clearance: Some(r.min_clearance),
             wall_ms: round3(wall_ms),
+            reachable: None,
+            optimal_body: None,
             message: None,
         }
+    }
+
+    /// This row with the scenario's reachability filled in; a run that
+    /// reached the goal on a scenario without an optimum gets its path ratio
+    /// against `optimal_body`.
+    pub fn with_reach(mut self, reach: Option<&ReachReport>) -> Self {
+        self.reachable = reach.map(|r| r.verdict.name());
+        self.optimal_body = reach.and_then(|r| r.shortest);
+        if self.optimal.is_none() && self.outcome == Outcome::Goal.name() {
+            if let (Some(len), Some(body)) = (self.path_length, self.optimal_body.filter(|b| *b > 0.0)) {
+                self.path_ratio = Some(len / body);
+            }
+        }
+        self
+    }
+
+    /// Whether the run ended `unreachable` although the car can reach the goal.
+    pub fn false_unreachable(&self) -> bool {
+        self.outcome == Outcome::Unreachable.name() && self.reachable == Some(Reachable::Yes.name())
     }
 
     /// The row of a run that could not run.
@@ -83,6 +114,8 @@ impl Row {
             leaves: None,
             min_clearance: None,
             wall_ms: round3(wall_ms),
+            reachable: None,
+            optimal_body: None,
             message: Some(message),
         }
     }
@@ -105,6 +138,8 @@ impl Row {
             opt(self.leaves),
             opt(self.min_clearance),
             self.wall_ms.to_string(),
+            opt(self.reachable),
+            opt(self.optimal_body),
         ]
         .join(",")
     }
@@ -157,50 +192,89 @@ fn fmt_opt(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| String::from("-"), |v| format!("{v:.digits$}"))
 }
 
+/// The summary table's columns: name and width, in order.
+const SUMMARY_COLUMNS: [(&str, usize); 14] = [
+    ("runs", 6),
+    ("success%", 8),
+    ("reachable", 9),
+    ("goal", 5),
+    ("success%_reachable", 18),
+    ("collision", 9),
+    ("stuck", 6),
+    ("unreachable", 11),
+    ("false_unreachable", 17),
+    ("step_limit", 10),
+    ("error", 6),
+    ("ratio_md", 8),
+    ("ratio_90", 8),
+    ("wall_ms_md", 10),
+];
+
+/// Width of the summary table's label column.
+const LABEL_WIDTH: usize = 34;
+
+/// Appends one line of the table: `label`, then `cells` right-aligned in
+/// the widths of [`SUMMARY_COLUMNS`].
+fn table_line(out: &mut String, label: &str, cells: &[String]) {
+    let _ = write!(out, "{label:<LABEL_WIDTH$}");
+    for (cell, (_, width)) in cells.iter().zip(SUMMARY_COLUMNS) {
+        let _ = write!(out, " {cell:>width$}");
+    }
+    out.push('\n');
+}
+
+/// `100 × part / whole` with one decimal, `-` when `whole` is 0.
+fn percent(part: usize, whole: usize) -> String {
+    if whole == 0 {
+        String::from("-")
+    } else {
+        format!("{:.1}", 100.0 * part as f64 / whole as f64)
+    }
+}
+
 /// One row of the summary table: the runs `rows` aggregated under `label`.
 fn summary_row(out: &mut String, label: &str, rows: &[&Row]) {
     let count = |o: &str| rows.iter().filter(|r| r.outcome == o).count();
     let runs = rows.len();
     let goal = count("goal");
+    let reachable: Vec<&&Row> = rows
+        .iter()
+        .filter(|r| r.reachable == Some(Reachable::Yes.name()))
+        .collect();
+    let reachable_goal = reachable.iter().filter(|r| r.outcome == "goal").count();
     let mut ratios: Vec<f64> = rows.iter().filter_map(|r| r.path_ratio).collect();
     let mut walls: Vec<f64> = rows.iter().map(|r| r.wall_ms).collect();
-    let success = if runs == 0 {
-        0.0
-    } else {
-        100.0 * goal as f64 / runs as f64
-    };
-    let _ = writeln!(
-        out,
-        "{label:<34} {runs:>6} {success:>8.1} {:>9} {:>6} {:>11} {:>10} {:>6} {:>8} {:>8} {:>9}",
-        count("collision"),
-        count("stuck"),
-        count("unreachable"),
-        count("step_limit"),
-        count("error"),
+    let cells = [
+        runs.to_string(),
+        percent(goal, runs),
+        reachable.len().to_string(),
+        goal.to_string(),
+        percent(reachable_goal, reachable.len()),
+        count("collision").to_string(),
+        count("stuck").to_string(),
+        count("unreachable").to_string(),
+        rows.iter().filter(|r| r.false_unreachable()).count().to_string(),
+        count("step_limit").to_string(),
+        count("error").to_string(),
         fmt_opt(percentile(&mut ratios, 0.5), 3),
         fmt_opt(percentile(&mut ratios, 0.9), 3),
         fmt_opt(percentile(&mut walls, 0.5), 2),
-    );
+    ];
+    table_line(out, label, &cells);
 }
 
+/// What the summary's less obvious columns count, printed under the table.
+pub const SUMMARY_LEGEND: &str = "success% = goal / runs; reachable = runs whose goal this car can \
+reach (reachable = yes); success%_reachable = goal / reachable, over those runs only; \
+false_unreachable = runs that ended unreachable although reachable = yes\n";
+
 /// The summary table: one line per algorithm (in `algorithms` order), then
-/// one per map and algorithm when there are several maps. Path ratios are
-/// over the runs that reached the goal.
+/// one per map and algorithm when there are several maps, then
+/// [`SUMMARY_LEGEND`]. Path ratios are over the runs that reached the goal.
 pub fn summary(rows: &[Row], algorithms: &[&str]) -> String {
-    let mut out = format!(
-        "{:<34} {:>6} {:>8} {:>9} {:>6} {:>11} {:>10} {:>6} {:>8} {:>8} {:>9}\n",
-        "algorithm",
-        "runs",
-        "success%",
-        "collision",
-        "stuck",
-        "unreachable",
-        "step_limit",
-        "error",
-        "ratio_md",
-        "ratio_90",
-        "wall_ms_md"
-    );
+    let mut out = String::new();
+    let names: Vec<String> = SUMMARY_COLUMNS.iter().map(|(name, _)| name.to_string()).collect();
+    table_line(&mut out, "algorithm", &names);
     for a in algorithms {
         let mine: Vec<&Row> = rows.iter().filter(|r| r.algorithm == *a).collect();
         summary_row(&mut out, a, &mine);
@@ -221,6 +295,7 @@ pub fn summary(rows: &[Row], algorithms: &[&str]) -> String {
             }
         }
     }
+    out.push_str(SUMMARY_LEGEND);
     out
 }
 

@@ -1,11 +1,18 @@
 //! `bugsim run`: one scenario, a one-line summary, optional JSON report, CSV
 //! trace and pictures (SVG/PNG/GIF).
+//!
+//! The summary and the JSON report say whether this car can reach the goal
+//! at all ([`bug_core::reach`]: `reachable`, `optimal_body`), and a run that
+//! ends `unreachable` on a goal the car can reach prints one warning line on
+//! stderr: the algorithm's claim is false there.
 
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
 use bug_core::prelude::*;
+use bug_core::reach::{ReachReport, Reachable, reach_scenario};
 use clap::Args;
+use serde::Serialize;
 
 use crate::common::{report_line, write_text};
 use crate::picture::{PictureArgs, drive_sim};
@@ -39,23 +46,83 @@ pub struct RunArgs {
 /// asked for, then the summary, report and trace.
 pub fn execute(args: &RunArgs) -> Result<()> {
     let (scenario, map_name) = args.scenario.build(args.trace_every)?;
+    // The scenario is validated, so only a bad body or tolerance could fail
+    // here, and those fail the simulation below with the reason.
+    let reach = reach_scenario(&scenario).ok();
     let mut sim = Simulation::new(scenario).map_err(|e| anyhow!("{e}"))?;
     if args.online {
         sim = sim.with_online().map_err(|e| anyhow!("{e}"))?;
     }
     let (report, trace) = drive_sim(sim, &args.pictures, args.trace.is_some())?;
-    print_and_save(args, &map_name, &report, trace.as_ref())
+    print_and_save(args, &map_name, &report, reach.as_ref(), trace.as_ref())
 }
 
-/// Prints the summary line and writes the JSON report and CSV trace.
-fn print_and_save(args: &RunArgs, map_name: &str, report: &Report, trace: Option<&Trace>) -> Result<()> {
+/// The JSON report: the simulation's [`Report`] with the reachability of
+/// its scenario.
+#[derive(Debug, Serialize)]
+struct RunReport<'a> {
+    #[serde(flatten)]
+    report: &'a Report,
+    /// `yes`, `no` or `unsure`; null when it could not be decided.
+    reachable: Option<&'static str>,
+    /// The car's own shortest path (null when none).
+    optimal_body: Option<f64>,
+}
+
+/// `, reachable yes (shortest 412.3)` for the summary line.
+fn reach_text(reach: Option<&ReachReport>) -> String {
+    match reach {
+        None => String::from(", reachable unknown"),
+        Some(r) => match (r.shortest, r.shortest_disk) {
+            (Some(len), Some(disk)) if r.verdict == Reachable::Unsure => {
+                format!(", reachable unsure (shortest {len:.1} for the {} disk)", disk.name())
+            }
+            (Some(len), _) => format!(", reachable {} (shortest {len:.1})", r.verdict.name()),
+            _ => format!(", reachable {}", r.verdict.name()),
+        },
+    }
+}
+
+/// The warning for a run that ended `unreachable` although the car can
+/// reach the goal, if this one did.
+fn false_unreachable_warning(report: &Report, reach: Option<&ReachReport>) -> Option<String> {
+    let r = reach.filter(|r| r.verdict == Reachable::Yes)?;
+    if report.outcome != Outcome::Unreachable {
+        return None;
+    }
+    let shortest = r
+        .shortest
+        .map_or_else(String::new, |len| format!(" (shortest {len:.1})"));
+    Some(format!(
+        "warning: ended unreachable, but the goal is reachable for this car{shortest}"
+    ))
+}
+
+/// Prints the summary line (and the false-unreachable warning) and writes
+/// the JSON report and CSV trace.
+fn print_and_save(
+    args: &RunArgs,
+    map_name: &str,
+    report: &Report,
+    reach: Option<&ReachReport>,
+    trace: Option<&Trace>,
+) -> Result<()> {
     let mut line = report_line(map_name, report);
     if let Some(r) = report.revealed {
         line.push_str(&format!(", revealed {:.1} % of the map", 100.0 * r));
     }
+    line.push_str(&reach_text(reach));
     println!("{line}");
+    if let Some(warning) = false_unreachable_warning(report, reach) {
+        eprintln!("{warning}");
+    }
     if let Some(path) = &args.json {
-        write_text(path, &(serde_json::to_string_pretty(report)? + "\n"))?;
+        let json = RunReport {
+            report,
+            reachable: reach.map(|r| r.verdict.name()),
+            optimal_body: reach.and_then(|r| r.shortest),
+        };
+        write_text(path, &(serde_json::to_string_pretty(&json)? + "\n"))?;
     }
     if let (Some(path), Some(trace)) = (&args.trace, trace) {
         write_text(path, &trace.to_csv())?;

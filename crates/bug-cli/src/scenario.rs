@@ -15,6 +15,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, anyhow, bail};
 use bug_core::io::{ScenEntry, find_scen_map, load_scen};
 use bug_core::prelude::*;
+use bug_core::reach::{ReachReport, reach_within};
 use clap::Args;
 
 use crate::common::{
@@ -122,6 +123,22 @@ impl Problem {
     /// The scenario of this problem for `algorithm` with `params`.
     pub fn scenario(&self, params: Params, algorithm: AlgorithmKind) -> Scenario {
         Scenario::new((*self.map).clone(), self.start, self.goal, params, algorithm)
+    }
+
+    /// Whether the car `params` describe can reach this problem's goal
+    /// within the goal tolerance; `None` when that cannot be decided (a
+    /// start or goal off the map: the run itself then fails with the
+    /// reason).
+    pub fn reach(&self, params: &Params) -> Option<ReachReport> {
+        let body = params.body();
+        reach_within(
+            &self.map,
+            &body,
+            self.start.position(),
+            self.goal,
+            params.goal_tolerance,
+        )
+        .ok()
     }
 }
 
