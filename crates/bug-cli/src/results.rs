@@ -314,7 +314,7 @@ mod tests {
     #[test]
     fn csv_quotes_and_leaves_unknowns_empty() {
         let r = Row::error("a,b", "m.map", "arc-bug", None, String::from("x"), 1.23456);
-        assert_eq!(r.csv(), "\"a,b\",m.map,arc-bug,error,,,,,,,,1.235");
+        assert_eq!(r.csv(), "\"a,b\",m.map,arc-bug,error,,,,,,,,1.235,,");
         assert_eq!(r.csv().split(',').count(), COLUMNS.split(',').count() + 1);
     }
 }

@@ -129,3 +129,52 @@ fn print_and_save(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use bug_core::reach::DiskRadii;
+
+    fn report(outcome: Outcome) -> Report {
+        Report {
+            outcome,
+            algorithm: String::from("polyline-bug"),
+            steps: 10,
+            path_length: 10.0,
+            straight_distance: 280.0,
+            hits: Vec::new(),
+            leaves: Vec::new(),
+            min_clearance: 1.0,
+            final_pose: [0.0; 3],
+            revealed: None,
+        }
+    }
+
+    fn reach(verdict: Reachable, shortest: Option<f64>) -> ReachReport {
+        ReachReport {
+            verdict,
+            shortest,
+            shortest_disk: None,
+            radii: DiskRadii::new(&Params::default().body(), 1.0),
+            settled: 0,
+        }
+    }
+
+    #[test]
+    fn the_warning_is_for_an_unreachable_run_on_a_reachable_goal_only() {
+        let yes = reach(Reachable::Yes, Some(412.34));
+        assert_eq!(
+            false_unreachable_warning(&report(Outcome::Unreachable), Some(&yes)).as_deref(),
+            Some("warning: ended unreachable, but the goal is reachable for this car (shortest 412.3)")
+        );
+        assert_eq!(false_unreachable_warning(&report(Outcome::Goal), Some(&yes)), None);
+        assert_eq!(false_unreachable_warning(&report(Outcome::StepLimit), Some(&yes)), None);
+        for other in [reach(Reachable::No, None), reach(Reachable::Unsure, Some(300.0))] {
+            assert_eq!(
+                false_unreachable_warning(&report(Outcome::Unreachable), Some(&other)),
+                None
+            );
+        }
+        assert_eq!(false_unreachable_warning(&report(Outcome::Unreachable), None), None);
+    }
+}

@@ -28,7 +28,11 @@ fn fixture() -> tempfile::TempDir {
 /// CSV rows without the wall_ms column (the only one that may differ).
 fn rows_without_time(csv: &str) -> Vec<String> {
     csv.lines()
-        .map(|l| l.rsplit_once(',').map_or(l, |(head, _)| head).to_string())
+        .map(|l| {
+            let mut cells: Vec<&str> = l.split(',').collect();
+            cells.remove(11);
+            cells.join(",")
+        })
         .collect()
 }
 
@@ -51,7 +55,10 @@ fn rows_have_the_columns_and_do_not_depend_on_the_job_count() {
     let two = std::fs::read_to_string(t.path().join("two.csv")).expect("csv");
     assert_eq!(
         one.lines().next(),
-        Some("id,map,algorithm,outcome,steps,path_length,optimal,path_ratio,hits,leaves,min_clearance,wall_ms")
+        Some(
+            "id,map,algorithm,outcome,steps,path_length,optimal,path_ratio,hits,leaves,min_clearance,wall_ms,\
+             reachable,optimal_body"
+        )
     );
     assert_eq!(rows_without_time(&one), rows_without_time(&two));
     let algos = bug_core::params::AlgorithmKind::ALL.len().max(2) - 1;
@@ -79,7 +86,7 @@ fn rows_have_the_columns_and_do_not_depend_on_the_job_count() {
     }
     for l in one.lines().skip(1) {
         let c: Vec<&str> = l.split(',').collect();
-        assert_eq!(c.len(), 12, "{l}");
+        assert_eq!(c.len(), 14, "{l}");
         if c[3] == "goal" {
             let (len, opt, ratio): (f64, f64, f64) = (
                 c[5].parse().expect("len"),
@@ -124,8 +131,9 @@ fn a_failing_scenario_is_an_error_row_and_strict_makes_it_fail() {
     );
     let csv = std::fs::read_to_string(t.path().join("e.csv")).expect("csv");
     let row = csv.lines().find(|l| l.starts_with("room.map.scen#3,")).expect("row 3");
+    // The start cell is a wall cell: no disk path starts there.
     assert!(
-        row.starts_with("room.map.scen#3,room.map,polyline-bug,error,,,117,,,,,"),
+        row.starts_with("room.map.scen#3,room.map,polyline-bug,error,,,117,,,,,") && row.ends_with(",no,"),
         "{row}"
     );
     assert_eq!(csv.lines().count(), 7, "the batch went on past the error");
@@ -187,11 +195,18 @@ fn toml_scenarios_name_maps_starts_and_goals() {
         "{}",
         rows[0]
     );
+    // No optimum given: the ratio is against the car's own shortest path,
+    // 200 straight ahead plus at most a cell's diagonal to and from the cell
+    // centres (less the 0.5 goal tolerance).
     assert!(
-        rows[1].starts_with("list.toml#1,empty.png,go-to-goal,goal,200,200,,,0,0,"),
+        rows[1].starts_with("list.toml#1,empty.png,go-to-goal,goal,200,200,,"),
         "{}",
         rows[1]
     );
+    let cells: Vec<&str> = rows[1].split(',').collect();
+    let (ratio, body): (f64, f64) = (cells[7].parse().expect("ratio"), cells[13].parse().expect("body"));
+    assert!((199.5..=200.0 + 2.0f64.sqrt()).contains(&body), "{}", rows[1]);
+    assert!((ratio - 200.0 / body).abs() < 1e-9, "{}", rows[1]);
     write(t.path(), "bad.toml", "[[scenario]]\nmap = \"x.png\"\nstart = [1, 2]\n");
     assert_error(
         &run_in(t.path(), &["batch", "--scenarios", "bad.toml"]),

@@ -53,7 +53,7 @@ fn four_movingai_maps_fifty_problems_each_every_algorithm() {
     }
     let mut per_map: HashMap<String, usize> = HashMap::new();
     for r in &rows {
-        assert_eq!(r.len(), 12, "{r:?}");
+        assert_eq!(r.len(), 14, "{r:?}");
         let e = problems.get(&r[0]).unwrap_or_else(|| panic!("unknown id {}", r[0]));
         *per_map.entry(r[1].clone()).or_default() += 1;
         assert!(algos.contains(&r[2].as_str()), "{r:?}");
@@ -63,17 +63,28 @@ fn four_movingai_maps_fifty_problems_each_every_algorithm() {
             ["goal", "collision", "step_limit", "stuck", "unreachable"].contains(&r[3].as_str()),
             "no run fails to start at scale auto: {r:?}"
         );
+        // The car cannot beat the straight line between the cell centres.
+        let (dx, dy) = (
+            f64::from(e.goal.0) - f64::from(e.start.0),
+            f64::from(e.goal.1) - f64::from(e.start.1),
+        );
+        let straight = dx.hypot(dy) * 39.0;
         if r[3] == "goal" {
-            // The car cannot beat the straight line between the cell centres.
-            let (dx, dy) = (
-                f64::from(e.goal.0) - f64::from(e.start.0),
-                f64::from(e.goal.1) - f64::from(e.start.1),
-            );
-            let straight = dx.hypot(dy) * 39.0;
             let path: f64 = r[5].parse().expect("path");
             assert!(
                 path >= straight - 0.5 - 1e-6,
                 "path {path} < straight {straight}: {r:?}"
+            );
+            assert_ne!(r[12], "no", "a goal the car reached is reachable: {r:?}");
+        }
+        assert!(["yes", "no", "unsure"].contains(&r[12].as_str()), "{r:?}");
+        if r[12] == "no" {
+            assert_eq!(r[13], "", "no shortest path when unreachable: {r:?}");
+        } else {
+            let body: f64 = r[13].parse().expect("optimal_body");
+            assert!(
+                body >= straight - 0.5 - 1e-6,
+                "body path {body} < straight {straight}: {r:?}"
             );
         }
         if r[3] == "collision" {

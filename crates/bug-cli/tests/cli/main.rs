@@ -8,6 +8,7 @@ mod common;
 
 mod batch;
 mod batch_movingai;
+mod batch_reach;
 mod demo_bench;
 mod hil;
 mod map_cmd;
