@@ -31,6 +31,7 @@ pub mod menu;
 pub mod notice;
 pub mod params_dialog;
 pub mod placement;
+pub mod reach_readout;
 pub mod run;
 pub mod sizing;
 pub mod sizing_window;

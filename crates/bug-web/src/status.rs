@@ -1,5 +1,6 @@
 //! The status bar: run state, algorithm, mode, step, path length, distance
-//! to goal, outcome, and the pointer position.
+//! to goal, outcome, whether the goal is reachable for this car, and the
+//! pointer position.
 //!
 //! Entry point: [`status_bar`].
 
@@ -31,6 +32,8 @@ pub fn status_bar(app: &BugApp, ui: &mut egui::Ui) {
         ui.label(format!("outcome {}", s.outcome.as_deref().unwrap_or("—")));
         ui.separator();
         ui.label(format!("H {} L {}", s.hits, s.leaves));
+        ui.separator();
+        ui.label(app.reach_text());
         if let Some(h) = app.hover() {
             ui.separator();
             ui.label(format!("x {:.1} y {:.1}", h.x, h.y));

@@ -27,6 +27,7 @@ use crate::help::HelpBrowser;
 use crate::history::History;
 use crate::notice::Notices;
 use crate::params_dialog::ParamsDialog;
+use crate::reach_readout::ReachReadout;
 use crate::run::{Runner, Speed};
 use crate::sizing_window::SizingWindow;
 use crate::tools::Tool;
@@ -99,6 +100,8 @@ pub struct BugApp {
     files: Files,
     /// Textures and per-frame state of the display.
     view_cache: ViewCache,
+    /// The status bar's "reachable: …" readout.
+    reach: ReachReadout,
     /// Actions asked for by the floating windows or outside a frame,
     /// applied with the next frame's.
     queue: Actions,
@@ -125,6 +128,7 @@ impl Default for BugApp {
             help: HelpBrowser::default(),
             files: Files::default(),
             view_cache: ViewCache::default(),
+            reach: ReachReadout::default(),
             queue: Actions::default(),
             screenshot_pending: false,
             screenshot_slot: Arc::default(),
@@ -258,6 +262,12 @@ impl BugApp {
         self.view_cache.hover
     }
 
+    /// The status bar's reachability readout ("reachable: yes, shortest
+    /// 412"), `(updating)` until the frame after a change computes it.
+    pub fn reach_text(&self) -> String {
+        self.reach.text(self.doc_version)
+    }
+
     /// Whether an Export picture waits for its screenshot.
     pub fn screenshot_pending(&self) -> bool {
         self.screenshot_pending
@@ -316,9 +326,10 @@ impl BugApp {
         }
         self.show_notices(&ctx);
         self.show_dialogs(&ctx);
+        let reach_due = self.reach.refresh(&self.doc, self.doc_version);
 
         let steps = self.runner.advance(self.settings.speed);
-        if asked || !self.queue.is_empty() || self.runner.is_running() || steps > 0 {
+        if asked || reach_due || !self.queue.is_empty() || self.runner.is_running() || steps > 0 {
             ctx.request_repaint();
         }
     }

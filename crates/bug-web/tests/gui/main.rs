@@ -10,3 +10,4 @@ mod common;
 mod editing;
 mod help_pages;
 mod menus;
+mod reach;
