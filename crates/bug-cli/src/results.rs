@@ -86,10 +86,11 @@ impl Row {
     pub fn with_reach(mut self, reach: Option<&ReachReport>) -> Self {
         self.reachable = reach.map(|r| r.verdict.name());
         self.optimal_body = reach.and_then(|r| r.shortest);
-        if self.optimal.is_none() && self.outcome == Outcome::Goal.name() {
-            if let (Some(len), Some(body)) = (self.path_length, self.optimal_body.filter(|b| *b > 0.0)) {
-                self.path_ratio = Some(len / body);
-            }
+        if self.optimal.is_none()
+            && self.outcome == Outcome::Goal.name()
+            && let (Some(len), Some(body)) = (self.path_length, self.optimal_body.filter(|b| *b > 0.0))
+        {
+            self.path_ratio = Some(len / body);
         }
         self
     }
