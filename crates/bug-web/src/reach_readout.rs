@@ -104,3 +104,29 @@ pub fn readout(doc: &Document) -> String {
         },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_change_is_computed_one_frame_later_and_only_once() {
+        let mut doc = Document::default();
+        let mut r = ReachReadout::default();
+        assert!(r.refresh(&doc, 1), "the first frame only schedules the check");
+        assert_eq!(r.text(1), "reachable: …");
+        assert!(!r.refresh(&doc, 1));
+        assert!(r.text(1).starts_with("reachable: yes, shortest "), "{}", r.text(1));
+        // A change the check does not depend on: new version, same text.
+        doc.algorithm = AlgorithmKind::GoToGoal;
+        let before = r.text(1);
+        assert!(r.refresh(&doc, 2));
+        assert_eq!(r.text(2), format!("{before} (updating)"));
+        assert!(!r.refresh(&doc, 2));
+        assert_eq!(r.text(2), before);
+        // A goal off the map reads as the core's reason.
+        doc.goal = Point::new(-50.0, 10.0);
+        assert!(r.refresh(&doc, 3) && !r.refresh(&doc, 3));
+        assert!(r.text(3).starts_with("reachable: — ("), "{}", r.text(3));
+    }
+}

@@ -6,6 +6,7 @@ use crate::common::*;
 use bug_core::prelude::*;
 use bug_web::Action;
 use bug_web::action::MapEdit;
+use bug_web::tools::Tool;
 use egui_kittest::Harness;
 
 /// The readout's text, checked to be on screen in the status bar.
@@ -55,20 +56,21 @@ fn the_readout_follows_the_map_and_closing_the_doorway_makes_it_no() {
     let polyline = 130.0f64.hypot(20.0) + 12.0 + 138.0f64.hypot(20.0);
     assert!((280.0..=1.0824 * polyline + 3.0).contains(&shortest), "{text}");
 
-    // Closing the doorway: the edit's own frame only marks it out of date.
-    h.state_mut()
-        .apply(Action::EditMap(MapEdit::Rect(
-            Point::new(250.0, 185.0),
-            Point::new(262.0, 255.0),
-        )))
-        .expect("the edit applies");
+    // Closing the doorway with the mouse: the Rectangle tool over it.
+    apply(&mut h, Action::SelectTool(Tool::Rectangle));
+    drag_world(&mut h, Point::new(248.0, 185.0), Point::new(264.0, 255.0));
+    assert!(
+        h.state().doc().map.is_occupied_at(Point::new(256.0, 220.0)),
+        "the doorway is filled"
+    );
     frames(&mut h, 1);
-    assert!(readout(&h).ends_with("(updating)"), "{}", readout(&h));
-    frames(&mut h, 2);
     assert_eq!(readout(&h), "reachable: no");
 
-    // Undo opens it again.
-    apply(&mut h, Action::Undo);
+    // Undo opens it again; the frame of the change only marks the readout
+    // out of date, a later one computes it.
+    h.state_mut().apply(Action::Undo).expect("undo applies");
+    frames(&mut h, 1);
+    assert!(readout(&h).ends_with("(updating)"), "{}", readout(&h));
     frames(&mut h, 2);
     assert_eq!(readout(&h), text);
 }
