@@ -9,10 +9,17 @@
 //! Robotics 25(9), 2008): each tentacle is a circular arc from the reference
 //! point, stored as sample poses. Radii are r_k = R_min·ρ^k, k = 0 … n−1, on
 //! each side (left and right symmetric), so a larger ρ spreads the radii out
-//! and pulls the outer tentacles toward straight ahead.
+//! and pulls the outer tentacles toward straight ahead. As in that paper,
+//! each tentacle's swept region in the car frame is computed once, so that
+//! a sensed point's cell names the few samples it can meet.
 
+mod circle;
 mod predict;
 mod set;
+mod swept;
 
 pub use predict::{TentaclePrediction, free_length_local, predict, predict_local};
 pub use set::{Tentacle, TentacleSet};
+
+#[cfg(test)]
+mod tests;

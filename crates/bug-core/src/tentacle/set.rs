@@ -4,13 +4,24 @@
 //! Entry points: [`TentacleSet`] (built from a run's [`Params`] by
 //! [`TentacleSet::from_params`]) and its [`Tentacle`]s.
 
+use alloc::sync::Arc;
 use alloc::vec::Vec;
+use core::cell::OnceCell;
+use core::fmt;
 
+use super::swept::Swept;
+use crate::antenna::AntennaShape;
+use crate::collision::Body;
 use crate::geom::{Point, Pose, Side};
 use crate::params::Params;
 
 /// One candidate turning path, in the car frame.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// The first [`super::predict`] with a tentacle builds its swept region for
+/// that body and antenna and keeps it, shared by clones; later predictions
+/// and [`super::free_length_local`] with the same body use it. The region
+/// is built from `samples`: to change a tentacle, build a new one.
+#[derive(Clone)]
 pub struct Tentacle {
     /// Turning side.
     pub side: Side,
@@ -19,6 +30,27 @@ pub struct Tentacle {
     /// Poses along the arc in the car frame at arc lengths `spacing`,
     /// 2·`spacing`, … up to the tentacle length.
     pub samples: Vec<Pose>,
+    /// The swept region, once a prediction has needed it (`None` inside
+    /// when the samples or shapes allow none).
+    swept: OnceCell<Option<Arc<Swept>>>,
+}
+
+/// Tentacles are equal when their paths are: the kept swept region is a
+/// cache of the samples.
+impl PartialEq for Tentacle {
+    fn eq(&self, other: &Self) -> bool {
+        self.side == other.side && self.radius == other.radius && self.samples == other.samples
+    }
+}
+
+impl fmt::Debug for Tentacle {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Tentacle")
+            .field("side", &self.side)
+            .field("radius", &self.radius)
+            .field("samples", &self.samples)
+            .finish_non_exhaustive()
+    }
 }
 
 impl Tentacle {
@@ -35,7 +67,27 @@ impl Tentacle {
         let samples = (1..=sample_count(length, spacing))
             .map(|i| Self::pose_at(side, radius, spacing * i as f64))
             .collect();
-        Self { side, radius, samples }
+        Self {
+            side,
+            radius,
+            samples,
+            swept: OnceCell::new(),
+        }
+    }
+
+    /// The swept region for `body` and `antenna`: built on first call and
+    /// kept; `None` when the kept one is for other shapes or none can be
+    /// built (non-finite samples).
+    pub(super) fn swept(&self, body: &Body, antenna: &AntennaShape) -> Option<&Swept> {
+        self.swept
+            .get_or_init(|| Swept::build(self, body, antenna).map(Arc::new))
+            .as_deref()
+            .filter(|s| s.fits(body, antenna))
+    }
+
+    /// The kept swept region if it was built for `body`, without building.
+    pub(super) fn swept_for_body(&self, body: &Body) -> Option<&Swept> {
+        self.swept.get()?.as_deref().filter(|s| s.fits_body(body))
     }
 
     /// The sample poses mapped into the world from the car's `pose`.
