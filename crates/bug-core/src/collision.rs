@@ -113,6 +113,14 @@ pub fn body_collides(pose: &Pose, body: &Body, map: &OccupancyGrid) -> bool {
 
 /// Distance from the body to the nearest obstacle cell, capped at `cap`
 /// (0 when overlapping). Used for the report's minimum clearance.
+///
+/// Speed, with the same result to the bit: only cells that could lower the
+/// minimum get parry's exact distance. Runs of free cells are leapt over
+/// with the distance field (a free cell whose centre is D cells from the
+/// nearest obstacle centre has free cells for fewer than D cells on either
+/// side), and an obstacle cell is skipped when a lower bound of its
+/// distance — the body's distance to the cell centre, less the cell's
+/// half-diagonal — exceeds the minimum so far by more than rounding.
 pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -> f64 {
     let s = map.cell_size();
     let centre_clear = map.clearance_at(pose.position());
@@ -123,13 +131,36 @@ pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -
     let cell = Cuboid::new(Vector::new(s / 2.0, s / 2.0));
     let iso = pose.isometry();
     let (c0, r0, c1, r1) = candidate_cells(pose, body, map, cap + s);
+    let (sin, cos) = (libm::sin(pose.theta), libm::cos(pose.theta));
+    let (hl, hw) = (body.length / 2.0, body.width / 2.0);
+    let cell_reach = s * core::f64::consts::FRAC_1_SQRT_2;
+    // parry's cuboid distance is exact to a few ulps of these magnitudes.
+    let rounding = 1e-9 * (1.0 + cap.abs() + s + body.half_diagonal() + pose.x.abs() + pose.y.abs());
+    let (width, height) = (i64::from(map.width()), i64::from(map.height()));
+    let (occupied, centre_distance) = (map.cells(), map.distances());
     let mut best = cap;
     for row in r0..=r1 {
-        for col in c0..=c1 {
-            if !map.is_occupied(col, row) {
+        let mut col = c0;
+        while col <= c1 {
+            let i = (row * width + col) as usize;
+            if (0..height).contains(&row) && (0..width).contains(&col) && occupied.get(i) == Some(&false) {
+                // Cells beyond the map's right edge count as obstacles, so
+                // a leap stops there. (A positive float's cast is its
+                // floor; an infinite one saturates.)
+                let run = centre_distance
+                    .get(i)
+                    .map_or(1, |&d| ((f64::from(d) - 1e-3) as i64).max(1));
+                col = col.saturating_add(run).min(width);
                 continue;
             }
             let centre = map.cell_center(col, row);
+            col += 1;
+            let (dx, dy) = (centre.x - pose.x, centre.y - pose.y);
+            let (lx, ly) = (cos * dx + sin * dy, -sin * dx + cos * dy);
+            let (ex, ey) = ((libm::fabs(lx) - hl).max(0.0), (libm::fabs(ly) - hw).max(0.0));
+            if libm::sqrt(ex * ex + ey * ey) - cell_reach > best + rounding {
+                continue;
+            }
             let cell_iso = nalgebra::Isometry2::translation(centre.x, centre.y);
             if let Ok(d) = query::distance(&iso, &car, &cell_iso, &cell) {
                 best = best.min(d);
@@ -143,6 +174,51 @@ pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -
 mod tests {
     use super::*;
     use crate::geom::Vector as V;
+    use proptest::prelude::*;
+
+    /// The clearance by its definition: parry's distance to every obstacle
+    /// cell of the candidate box (cells outside the map count).
+    fn clearance_of_every_cell(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -> f64 {
+        let s = map.cell_size();
+        let car = Cuboid::new(Vector::new(body.length / 2.0, body.width / 2.0));
+        let cell = Cuboid::new(Vector::new(s / 2.0, s / 2.0));
+        let (c0, r0, c1, r1) = candidate_cells(pose, body, map, cap + s);
+        let mut best = cap;
+        for row in r0..=r1 {
+            for col in c0..=c1 {
+                if map.is_occupied(col, row) {
+                    let c = map.cell_center(col, row);
+                    let iso = nalgebra::Isometry2::translation(c.x, c.y);
+                    if let Ok(d) = query::distance(&pose.isometry(), &car, &iso, &cell) {
+                        best = best.min(d);
+                    }
+                }
+            }
+        }
+        best
+    }
+
+    proptest! {
+        #[test]
+        fn clearance_skipping_cells_equals_every_cell(
+            cells in proptest::collection::vec(0u8..16, 48 * 32),
+            density in 0u8..8,
+            (x, y, theta) in (-10.0f64..110.0, -10.0f64..75.0, -4.0f64..4.0),
+            (length, width) in (1.0f64..40.0, 1.0f64..40.0),
+            cap in 0.0f64..120.0,
+            cell_size in 0.5f64..3.0,
+        ) {
+            // Empty (density 0) to about half-full maps.
+            let kept = cells.iter().map(|&c| c < density).collect();
+            let map = OccupancyGrid::from_cells(48, 32, cell_size, V::zeros(), kept).expect("map");
+            let pose = Pose::new(x * cell_size / 2.0, y * cell_size / 2.0, theta);
+            let body = Body::new(length, width);
+            prop_assert_eq!(
+                body_clearance(&pose, &body, &map, cap).to_bits(),
+                clearance_of_every_cell(&pose, &body, &map, cap).to_bits()
+            );
+        }
+    }
 
     fn map_with_cell(col: i64, row: i64) -> OccupancyGrid {
         let mut m = OccupancyGrid::new(100, 100, 1.0, V::zeros()).expect("map");
