@@ -5,18 +5,19 @@
 //! the [`TentaclePrediction`] they give.
 //!
 //! Speed: a point can only enter the body (or antenna) at a few samples.
-//! [`predict`] builds each tentacle's swept region once (`swept.rs`, a
-//! car-frame grid naming those samples per cell) and keeps it with the
-//! tentacle; without one (another body, a one-off arc) the point's polar
-//! coordinates about the turning centre name them (`circle.rs`). Either
-//! way the names are a superset and the tests on them the exact rectangle
-//! tests on the stored sample poses, so the predictions are bit for bit
-//! those of testing every sample against every point.
+//! [`predict`] builds its set's swept regions once (`swept.rs`: car-frame
+//! grids whose cells name those samples for every tentacle) and keeps
+//! them with the tentacles; without them (another body, a one-off arc)
+//! the point's polar coordinates about the turning centre name them
+//! (`circle.rs`). Either way the names are a superset and the tests on
+//! them the exact rectangle tests on the stored sample poses, so the
+//! predictions are bit for bit those of testing every sample against every
+//! point.
 
 use alloc::vec::Vec;
 
 use super::circle::{Circle, Frames, first_body_hit};
-use super::swept::Swept;
+use super::swept::{SampleFrame, Swept};
 use super::{Tentacle, TentacleSet};
 use crate::antenna::AntennaShape;
 use crate::collision::Body;
@@ -55,13 +56,12 @@ pub fn predict(
         .filter(|p| p.x * p.x + p.y * p.y <= reach * reach)
         .collect();
     let held_at_start = antenna_holds_any(&local, antenna);
-    let mut scratch = Scratch::default();
+    if let Some(sw) = set.swept(body, antenna) {
+        return predict_all(&local, sw, set.spacing, set.length, held_at_start);
+    }
     set.tentacles
         .iter()
-        .map(|t| match t.swept(body, antenna) {
-            Some(sw) => predict_swept(&local, sw, set.spacing, set.length, held_at_start, &mut scratch),
-            None => predict_circle(&local, t, set.spacing, set.length, antenna, body),
-        })
+        .map(|t| predict_one(&local, t, set.spacing, set.length, antenna, body, held_at_start))
         .collect()
 }
 
@@ -76,17 +76,15 @@ pub fn predict_local(
     antenna: &AntennaShape,
     body: &Body,
 ) -> TentaclePrediction {
-    match tentacle.swept_for_body(body).filter(|sw| sw.antenna == *antenna) {
-        Some(sw) => predict_swept(
-            local,
-            sw,
-            spacing,
-            length,
-            antenna_holds_any(local, antenna),
-            &mut Scratch::default(),
-        ),
-        None => predict_circle(local, tentacle, spacing, length, antenna, body),
-    }
+    predict_one(
+        local,
+        tentacle,
+        spacing,
+        length,
+        antenna,
+        body,
+        antenna_holds_any(local, antenna),
+    )
 }
 
 /// The arc length `body` can drive along `tentacle` (samples `spacing`
@@ -94,8 +92,8 @@ pub fn predict_local(
 /// [`TentaclePrediction::free_length`] alone, without the antenna.
 pub fn free_length_local(local: &[Point], tentacle: &Tentacle, spacing: f64, length: f64, body: &Body) -> f64 {
     let n = tentacle.samples.len();
-    let hit = match tentacle.swept_for_body(body) {
-        Some(sw) => swept_body_hit(local, sw, None),
+    let hit = match tentacle.swept_for(body, None) {
+        Some((sw, k)) => body_hit_of(local, sw, k),
         None => first_body_hit(local, tentacle, &Circle::new(tentacle, spacing, n), body),
     };
     free_of(hit, n, spacing, length)
@@ -108,88 +106,136 @@ fn free_of(hit: usize, n: usize, spacing: f64, length: f64) -> f64 {
 /// Whether `antenna` at the car holds one of the car-frame points, with
 /// the arithmetic of mapping them through the pose (0, 0, 0).
 fn antenna_holds_any(local: &[Point], antenna: &AntennaShape) -> bool {
-    let origin = Pose::new(0.0, 0.0, 0.0);
-    local.iter().any(|&p| antenna.contains_local(origin.to_local(p)))
+    // `Pose::to_local` of (0, 0, 0) with its sine and cosine taken once.
+    let (s, c) = (libm::sin(0.0), libm::cos(0.0));
+    local.iter().any(|&p| {
+        let (dx, dy) = (p.x - 0.0, p.y - 0.0);
+        antenna.contains_local(Point::new(c * dx + s * dy, -s * dx + c * dy))
+    })
 }
 
-/// Buffers one [`predict`] reuses from tentacle to tentacle.
-#[derive(Default)]
-struct Scratch {
-    /// Points the antenna may hold, with the samples at which it may.
-    pending: Vec<(Point, (u32, u32))>,
+/// The first sample in `lo..end` at which `body` holds `p`.
+fn first_holding(frames: &[SampleFrame], body: &Body, p: Point, lo: usize, end: usize) -> Option<usize> {
+    (lo..end.min(frames.len())).find(|&i| body.contains_local(frames[i].to_local(p)))
 }
 
-/// Index of the first sample at which the grid's body holds a point (the
-/// sample count when none does); with `pending`, also keeps the points the
-/// antenna may hold and where.
-fn swept_body_hit(local: &[Point], sw: &Swept, mut pending: Option<&mut Vec<(Point, (u32, u32))>>) -> usize {
-    let body = &sw.body;
-    let mut hit = sw.frames.len();
+/// Tentacle `k`'s first sample at which the body of `sw` holds a point
+/// (its sample count when none does).
+fn body_hit_of(local: &[Point], sw: &Swept, k: usize) -> usize {
+    let frames = sw.frames(k);
+    let mut hit = frames.len();
     for &p in local {
-        if let Some(pending) = pending.as_deref_mut() {
-            let range = sw.antenna_grid.range(p);
-            if range.0 <= range.1 {
-                pending.push((p, range));
-            }
-        }
         // Only samples before the first hit so far can lower it.
-        let (lo, hi) = sw.body_grid.range(p);
-        let end = (hi as usize + 1).min(hit);
-        for i in lo as usize..end {
-            if body.contains_local(sw.frames[i].to_local(p)) {
-                hit = i;
-                break;
-            }
+        let (lo, hi) = sw.body_grid.range(p, k);
+        if let Some(i) = first_holding(frames, &sw.body, p, lo.into(), (usize::from(hi) + 1).min(hit)) {
+            hit = i;
         }
     }
     hit
 }
 
-/// [`predict_local`] on a tentacle's swept region; `held_at_start` says
-/// whether the antenna holds a point at the car.
-fn predict_swept(
-    local: &[Point],
-    sw: &Swept,
-    spacing: f64,
-    length: f64,
-    held_at_start: bool,
-    scratch: &mut Scratch,
-) -> TentaclePrediction {
-    scratch.pending.clear();
-    let pending = held_at_start.then_some(&mut scratch.pending);
-    let hit = swept_body_hit(local, sw, pending);
-    let free_length = free_of(hit, sw.frames.len(), spacing, length);
-    if !held_at_start {
-        return TentaclePrediction {
-            free_length,
-            clear_distance: Some(0.0),
-        };
-    }
-    // The first sample before the body's hit at which the antenna holds no
-    // point. The point that held at the last sample likely holds at this
-    // one, so it is tried first; only when it fails are the others tried.
-    let pending = &scratch.pending;
-    let holds = |k: usize, i: usize| {
-        let (p, (lo, hi)) = pending[k];
-        (lo as usize..=hi as usize).contains(&i) && sw.antenna.contains_local(sw.frames[i].to_local(p))
+/// The first sample before `hit` at which the antenna of `sw` holds none
+/// of the `pending` points of tentacle `k` (each with the sample range at
+/// which it may be held). The point that held at the last sample likely
+/// holds at this one, so it is tried first; only when it fails are the
+/// others tried.
+fn first_clear(pending: &[(Point, (u16, u16))], sw: &Swept, k: usize, hit: usize) -> Option<usize> {
+    let frames = sw.frames(k);
+    let holds = |j: usize, i: usize| {
+        let (p, (lo, hi)) = pending[j];
+        (usize::from(lo)..=usize::from(hi)).contains(&i) && sw.antenna.contains_local(frames[i].to_local(p))
     };
     let mut holder = None;
-    for i in 0..hit {
-        if holder.is_some_and(|k| holds(k, i)) {
+    for i in 0..hit.min(frames.len()) {
+        if holder.is_some_and(|j| holds(j, i)) {
             continue;
         }
-        holder = (0..pending.len()).find(|&k| holds(k, i));
+        holder = (0..pending.len()).find(|&j| holds(j, i));
         if holder.is_none() {
-            return TentaclePrediction {
-                free_length,
-                clear_distance: Some(spacing * (i + 1) as f64),
-            };
+            return Some(i);
         }
     }
+    None
+}
+
+/// The prediction from tentacle `k`'s body hit and the pending antenna
+/// points (`None`: the antenna holds nothing at the car).
+fn prediction(
+    sw: &Swept,
+    k: usize,
+    hit: usize,
+    pending: Option<&[(Point, (u16, u16))]>,
+    spacing: f64,
+    length: f64,
+) -> TentaclePrediction {
+    let n = sw.frames(k).len();
+    let clear = match pending {
+        None => Some(0),
+        Some(pending) => first_clear(pending, sw, k, hit).map(|i| i + 1),
+    };
     TentaclePrediction {
-        free_length,
-        clear_distance: None,
+        free_length: free_of(hit, n, spacing, length),
+        clear_distance: clear.map(|i| spacing * i as f64),
     }
+}
+
+/// Every tentacle of `sw` at once: one grid cell per point names each
+/// tentacle's candidate samples.
+fn predict_all(local: &[Point], sw: &Swept, spacing: f64, length: f64, held_at_start: bool) -> Vec<TentaclePrediction> {
+    let count = sw.tentacles();
+    let mut hits: Vec<usize> = (0..count).map(|k| sw.frames(k).len()).collect();
+    for &p in local {
+        let Some(cell) = sw.body_grid.cell(p) else { continue };
+        for (k, (&(lo, hi), hit)) in cell.iter().zip(hits.iter_mut()).enumerate() {
+            // Only samples before the first hit so far can lower it.
+            let end = (usize::from(hi) + 1).min(*hit);
+            if usize::from(lo) < end
+                && let Some(i) = first_holding(sw.frames(k), &sw.body, p, lo.into(), end)
+            {
+                *hit = i;
+            }
+        }
+    }
+    let mut pending: Vec<Vec<(Point, (u16, u16))>> = Vec::new();
+    if held_at_start {
+        pending.resize_with(count, Vec::new);
+        for &p in local {
+            let Some(cell) = sw.antenna_grid.cell(p) else { continue };
+            for ((&(lo, hi), hit), list) in cell.iter().zip(&hits).zip(pending.iter_mut()) {
+                if usize::from(lo) <= usize::from(hi).min(hit.saturating_sub(1)) {
+                    list.push((p, (lo, hi)));
+                }
+            }
+        }
+    }
+    (0..count)
+        .map(|k| prediction(sw, k, hits[k], pending.get(k).map(Vec::as_slice), spacing, length))
+        .collect()
+}
+
+/// One tentacle, by its share of the swept regions if it has one for these
+/// shapes, else by its polar candidates.
+fn predict_one(
+    local: &[Point],
+    tentacle: &Tentacle,
+    spacing: f64,
+    length: f64,
+    antenna: &AntennaShape,
+    body: &Body,
+    held_at_start: bool,
+) -> TentaclePrediction {
+    let Some((sw, k)) = tentacle.swept_for(body, Some(antenna)) else {
+        return predict_circle(local, tentacle, spacing, length, antenna, body, held_at_start);
+    };
+    let hit = body_hit_of(local, sw, k);
+    let pending: Option<Vec<(Point, (u16, u16))>> = held_at_start.then(|| {
+        local
+            .iter()
+            .map(|&p| (p, sw.antenna_grid.range(p, k)))
+            .filter(|&(_, (lo, hi))| lo <= hi)
+            .collect()
+    });
+    prediction(sw, k, hit, pending.as_deref(), spacing, length)
 }
 
 /// [`predict_local`] by the samples each point's polar coordinates allow.
@@ -200,12 +246,13 @@ fn predict_circle(
     length: f64,
     antenna: &AntennaShape,
     body: &Body,
+    held_at_start: bool,
 ) -> TentaclePrediction {
     let samples = &tentacle.samples;
     let circle = Circle::new(tentacle, spacing, samples.len());
     let hit = first_body_hit(local, tentacle, &circle, body);
     let free_length = free_of(hit, samples.len(), spacing, length);
-    if !antenna_holds_any(local, antenna) {
+    if !held_at_start {
         return TentaclePrediction {
             free_length,
             clear_distance: Some(0.0),

@@ -17,10 +17,11 @@ use crate::params::Params;
 
 /// One candidate turning path, in the car frame.
 ///
-/// The first [`super::predict`] with a tentacle builds its swept region for
-/// that body and antenna and keeps it, shared by clones; later predictions
-/// and [`super::free_length_local`] with the same body use it. The region
-/// is built from `samples`: to change a tentacle, build a new one.
+/// The first [`super::predict`] with a set builds its tentacles' swept
+/// regions for that body and antenna, and each tentacle keeps a share
+/// (also in its clones); later predictions and [`super::free_length_local`]
+/// with the same body use it. The region is built from `samples`: to
+/// change a tentacle, build a new one.
 #[derive(Clone)]
 pub struct Tentacle {
     /// Turning side.
@@ -30,9 +31,9 @@ pub struct Tentacle {
     /// Poses along the arc in the car frame at arc lengths `spacing`,
     /// 2·`spacing`, … up to the tentacle length.
     pub samples: Vec<Pose>,
-    /// The swept region, once a prediction has needed it (`None` inside
-    /// when the samples or shapes allow none).
-    swept: OnceCell<Option<Arc<Swept>>>,
+    /// The set's swept regions and this tentacle's index among them, once
+    /// a prediction has needed them.
+    swept: OnceCell<(Arc<Swept>, usize)>,
 }
 
 /// Tentacles are equal when their paths are: the kept swept region is a
@@ -75,19 +76,11 @@ impl Tentacle {
         }
     }
 
-    /// The swept region for `body` and `antenna`: built on first call and
-    /// kept; `None` when the kept one is for other shapes or none can be
-    /// built (non-finite samples).
-    pub(super) fn swept(&self, body: &Body, antenna: &AntennaShape) -> Option<&Swept> {
-        self.swept
-            .get_or_init(|| Swept::build(self, body, antenna).map(Arc::new))
-            .as_deref()
-            .filter(|s| s.fits(body, antenna))
-    }
-
-    /// The kept swept region if it was built for `body`, without building.
-    pub(super) fn swept_for_body(&self, body: &Body) -> Option<&Swept> {
-        self.swept.get()?.as_deref().filter(|s| s.fits_body(body))
+    /// The kept swept region and this tentacle's index in it, if it was
+    /// built for `body` (and `antenna`, when given).
+    pub(super) fn swept_for(&self, body: &Body, antenna: Option<&AntennaShape>) -> Option<(&Swept, usize)> {
+        let (sw, k) = self.swept.get()?;
+        (sw.body == *body && antenna.is_none_or(|a| sw.antenna == *a)).then_some((&**sw, *k))
     }
 
     /// The sample poses mapped into the world from the car's `pose`.
@@ -149,6 +142,29 @@ impl TentacleSet {
             Side::Left => k,
             Side::Right => per_side + k,
         }
+    }
+
+    /// The swept regions of all tentacles for `body` and `antenna`, built
+    /// on first call and kept with the tentacles; `None` when they hold
+    /// regions for other shapes or from other sets (each then predicts on
+    /// its own), or none can be built (non-finite samples).
+    pub(super) fn swept(&self, body: &Body, antenna: &AntennaShape) -> Option<&Swept> {
+        let first = self.tentacles.first()?;
+        if self.tentacles.iter().all(|t| t.swept.get().is_none()) {
+            let sw = Arc::new(Swept::build(&self.tentacles, body, antenna)?);
+            for (k, t) in self.tentacles.iter().enumerate() {
+                // Empty just now, so the value is taken.
+                let _ = t.swept.set((Arc::clone(&sw), k));
+            }
+        }
+        let (sw, _) = first.swept.get()?;
+        let whole = sw.tentacles() == self.tentacles.len()
+            && self
+                .tentacles
+                .iter()
+                .enumerate()
+                .all(|(k, t)| t.swept.get().is_some_and(|(s, i)| Arc::ptr_eq(s, sw) && *i == k));
+        (whole && sw.fits(body, antenna)).then_some(&**sw)
     }
 }
 

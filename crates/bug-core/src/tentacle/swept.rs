@@ -1,18 +1,20 @@
-//! The region a tentacle's body and antenna sweep, as a car-frame grid
-//! built once: a sensed point's cell names the few samples at which the
-//! body or antenna may hold it, so only those get the exact test.
+//! The regions a tentacle set's bodies and antennae sweep, as car-frame
+//! grids built once: a sensed point's cell names, for every tentacle, the
+//! few samples at which the body or antenna may hold it, so only those get
+//! the exact test.
 //!
-//! Entry points: [`Swept`] (a tentacle's two [`Grid`]s, built by
-//! [`Swept::build`] and kept with the tentacle) and [`Grid::range`].
+//! Entry points: [`Swept`] (the set's sample frames and two [`Grid`]s, built
+//! by [`Swept::build`] and kept with the tentacles), [`Grid::cell`] (every
+//! tentacle's sample range at a point) and [`Grid::range`] (one tentacle's).
 //!
-//! Why it is exact: a cell lists sample i when the cell's centre, seen from
-//! sample i, lies within the shape's bounding box grown by the cell's
-//! half-diagonal and a margin for rounding. Every point of the cell is
-//! within that half-diagonal of the centre, and a rotation keeps
-//! distances, so a point the shape holds at sample i lies in a cell that
-//! lists i. The grid's bounds are those boxes' union grown the same way,
-//! and a point outside it is held at no sample. The exact test itself is
-//! the one [`super::predict_local`] always made, on the same sines and
+//! Why it is exact: a cell lists sample i of a tentacle when the cell's
+//! centre, seen from sample i, lies within the shape's bounding box grown
+//! by the cell's half-diagonal and a margin for rounding. Every point of
+//! the cell is within that half-diagonal of the centre, and a rotation
+//! keeps distances, so a point the shape holds at sample i lies in a cell
+//! that lists i. The grid's bounds are those boxes' union grown the same
+//! way, and a point outside it is held at no sample. The exact test itself
+//! is the one the tentacle block always made, on the same sines and
 //! cosines, so the answers are bit for bit those of testing every sample.
 
 use alloc::vec::Vec;
@@ -23,14 +25,13 @@ use crate::antenna::AntennaShape;
 use crate::collision::Body;
 use crate::geom::Point;
 
-/// The most cells one grid should have (8 bytes each); larger regions get
-/// coarser cells.
+/// The most cells one grid should have; larger regions get coarser cells.
 const MAX_CELLS: f64 = 65_536.0;
-/// Cells across a shape's narrower side: finer cells name fewer samples
-/// that the exact test then rejects, coarser ones keep the grid small.
-const CELLS_ACROSS: f64 = 8.0;
-/// The most samples a grid indexes (the entries are `u32`).
-const MAX_SAMPLES: usize = u32::MAX as usize - 1;
+/// The most samples a tentacle may have for its samples to be indexed (the
+/// entries are `u16`, one value kept for "none").
+const MAX_SAMPLES: usize = u16::MAX as usize - 1;
+/// A sample range (first, last; inclusive) that names no sample.
+const EMPTY: (u16, u16) = (u16::MAX, 0);
 
 /// A sample pose with its heading's sine and cosine, so that
 /// [`SampleFrame::to_local`] is [`crate::geom::Pose::to_local`] to the bit
@@ -53,27 +54,27 @@ impl SampleFrame {
     }
 }
 
-/// A sample range (first, last; inclusive) that names no sample.
-const EMPTY: (u32, u32) = (u32::MAX, 0);
-
-/// A tentacle's swept body and antenna as car-frame grids of sample
-/// ranges, for one body and one antenna.
+/// A tentacle set's swept bodies and antennae, for one body and antenna.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Swept {
     /// The body the grids were built for.
     pub(super) body: Body,
     /// The antenna the grids were built for.
     pub(super) antenna: AntennaShape,
-    /// The tentacle's samples with their sines and cosines.
-    pub(super) frames: Vec<SampleFrame>,
-    /// Where the body may hold a point.
+    /// Every tentacle's samples with their sines and cosines, one after
+    /// the other.
+    frames: Vec<SampleFrame>,
+    /// Where tentacle k's frames start; the last entry is the end.
+    starts: Vec<usize>,
+    /// Where the bodies may hold a point.
     pub(super) body_grid: Grid,
-    /// Where the antenna may hold a point.
+    /// Where the antennae may hold a point.
     pub(super) antenna_grid: Grid,
 }
 
-/// The region one shape sweeps along the samples: for each cell, the first
-/// and last sample at which the shape may hold a point of the cell.
+/// The regions one shape sweeps along each tentacle's samples: for each
+/// cell and tentacle, the first and last sample at which the shape may
+/// hold a point of the cell.
 #[derive(Debug, Clone, PartialEq)]
 pub(super) struct Grid {
     x0: f64,
@@ -82,7 +83,10 @@ pub(super) struct Grid {
     inv_cell: f64,
     nx: usize,
     ny: usize,
-    cells: Vec<(u32, u32)>,
+    /// Tentacles per cell.
+    slots: usize,
+    /// Row-major cells, each `slots` ranges.
+    cells: Vec<(u16, u16)>,
 }
 
 /// A shape's car-frame bounding box: x from, x to, y from, y to.
@@ -126,55 +130,84 @@ fn inside(b: Bounds, p: Point) -> bool {
 }
 
 impl Swept {
-    /// The grids of `tentacle` for `body` and `antenna`; `None` when the
-    /// samples or shapes are not finite or the tentacle has too many
-    /// samples, and predictions then test samples the older way.
-    pub(super) fn build(tentacle: &Tentacle, body: &Body, antenna: &AntennaShape) -> Option<Self> {
-        if tentacle.samples.len() > MAX_SAMPLES {
+    /// The grids of `tentacles` for `body` and `antenna`; `None` when a
+    /// sample or shape is not finite or a tentacle has too many samples,
+    /// and predictions then test samples the older way.
+    pub(super) fn build(tentacles: &[Tentacle], body: &Body, antenna: &AntennaShape) -> Option<Self> {
+        if tentacles.iter().any(|t| t.samples.len() > MAX_SAMPLES) {
             return None;
         }
-        let frames: Vec<SampleFrame> = tentacle
-            .samples
-            .iter()
-            .map(|s| SampleFrame {
+        let mut starts = Vec::with_capacity(tentacles.len() + 1);
+        let mut frames = Vec::new();
+        for t in tentacles {
+            starts.push(frames.len());
+            frames.extend(t.samples.iter().map(|s| SampleFrame {
                 x: s.x,
                 y: s.y,
                 sin: libm::sin(s.theta),
                 cos: libm::cos(s.theta),
-            })
-            .collect();
-        Some(Self {
-            body_grid: Grid::build(&frames, body_bounds(body))?,
-            antenna_grid: Grid::build(&frames, antenna_bounds(antenna))?,
+            }));
+        }
+        starts.push(frames.len());
+        let mut swept = Self {
             body: *body,
             antenna: *antenna,
             frames,
-        })
+            starts,
+            body_grid: Grid::empty(),
+            antenna_grid: Grid::empty(),
+        };
+        swept.body_grid = Grid::build(&swept, body_bounds(body), 8.0)?;
+        // The antenna's ranges only bound a search that stops at the first
+        // sample it clears: coarser cells do.
+        swept.antenna_grid = Grid::build(&swept, antenna_bounds(antenna), 4.0)?;
+        Some(swept)
+    }
+
+    /// Number of tentacles.
+    pub(super) fn tentacles(&self) -> usize {
+        self.starts.len().saturating_sub(1)
+    }
+
+    /// Tentacle `k`'s samples with their sines and cosines.
+    pub(super) fn frames(&self, k: usize) -> &[SampleFrame] {
+        match (self.starts.get(k), self.starts.get(k + 1)) {
+            (Some(&a), Some(&b)) => &self.frames[a..b],
+            _ => &[],
+        }
     }
 
     /// Whether these grids were built for `body` and `antenna`.
     pub(super) fn fits(&self, body: &Body, antenna: &AntennaShape) -> bool {
         self.body == *body && self.antenna == *antenna
     }
-
-    /// Whether these grids were built for `body` (the antenna aside).
-    pub(super) fn fits_body(&self, body: &Body) -> bool {
-        self.body == *body
-    }
 }
 
 impl Grid {
-    /// The grid of the shape with bounding box `shape` along `frames`;
-    /// `None` when something is not finite.
-    fn build(frames: &[SampleFrame], shape: Bounds) -> Option<Self> {
+    fn empty() -> Self {
+        Self {
+            x0: 0.0,
+            y0: 0.0,
+            inv_cell: 1.0,
+            nx: 0,
+            ny: 0,
+            slots: 0,
+            cells: Vec::new(),
+        }
+    }
+
+    /// The grid of the shape with bounding box `shape` along every
+    /// tentacle of `sw`, with cells about `across` to the shape's narrower
+    /// side; `None` when something is not finite.
+    fn build(sw: &Swept, shape: Bounds, across: f64) -> Option<Self> {
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !finite(&shape) || !frames.iter().all(|f| finite(&[f.x, f.y, f.sin, f.cos])) {
+        if !finite(&shape) || !sw.frames.iter().all(|f| finite(&[f.x, f.y, f.sin, f.cos])) {
             return None;
         }
         let mut all = [0.0; 4];
-        for (k, &f) in frames.iter().enumerate() {
+        for (i, &f) in sw.frames.iter().enumerate() {
             let w = world_box(f, shape);
-            all = if k == 0 {
+            all = if i == 0 {
                 w
             } else {
                 [all[0].min(w[0]), all[1].max(w[1]), all[2].min(w[2]), all[3].max(w[3])]
@@ -185,15 +218,15 @@ impl Grid {
         // of the coordinates; this margin dwarfs it.
         let rounding = 1e-9 * extent;
         let smallest = (shape[1] - shape[0]).min(shape[3] - shape[2]);
-        let area = (all[1] - all[0] + 2.0) * (all[3] - all[2] + 2.0);
-        let cell = (smallest / CELLS_ACROSS)
-            .max(libm::sqrt(area / MAX_CELLS))
-            .max(1e-6 * extent);
+        let slots = sw.tentacles();
+        let area = (all[1] - all[0] + 2.0) * (all[3] - all[2] + 2.0) * slots as f64;
+        let cell = (smallest / across).max(libm::sqrt(area / MAX_CELLS)).max(1e-6 * extent);
         let margin = cell * SQRT_2 / 2.0 + rounding;
         let all = grown(all, cell + margin);
         let nx = libm::ceil((all[1] - all[0]) / cell) as usize;
         let ny = libm::ceil((all[3] - all[2]) / cell) as usize;
-        if !cell.is_finite() || nx == 0 || ny == 0 || nx.saturating_mul(ny) as f64 > 4.0 * MAX_CELLS {
+        let count = nx.saturating_mul(ny).saturating_mul(slots);
+        if !cell.is_finite() || count as f64 > 4.0 * MAX_CELLS {
             return None;
         }
         let mut grid = Self {
@@ -202,15 +235,19 @@ impl Grid {
             inv_cell: 1.0 / cell,
             nx,
             ny,
-            cells: alloc::vec![EMPTY; nx * ny],
+            slots,
+            cells: alloc::vec![EMPTY; count],
         };
-        grid.mark(frames, grown(shape, margin), cell);
+        for k in 0..slots {
+            grid.mark(k, sw.frames(k), grown(shape, margin), cell);
+        }
         Some(grid)
     }
 
-    /// Lists every sample in the cells whose centre, seen from it, lies in
-    /// `b` (the shape's box already grown by the cell's half-diagonal).
-    fn mark(&mut self, frames: &[SampleFrame], b: Bounds, cell: f64) {
+    /// Lists every sample of tentacle `k` in the cells whose centre, seen
+    /// from it, lies in `b` (the shape's box already grown by the cell's
+    /// half-diagonal).
+    fn mark(&mut self, k: usize, frames: &[SampleFrame], b: Bounds, cell: f64) {
         for (i, &f) in frames.iter().enumerate() {
             let w = world_box(f, b);
             let span = |lo: f64, hi: f64, origin: f64, n: usize| {
@@ -219,29 +256,34 @@ impl Grid {
                 a..z
             };
             for cy in span(w[2], w[3], self.y0, self.ny) {
+                let cyf = self.y0 + (cy as f64 + 0.5) * cell;
                 for cx in span(w[0], w[1], self.x0, self.nx) {
-                    let centre = Point::new(self.x0 + (cx as f64 + 0.5) * cell, self.y0 + (cy as f64 + 0.5) * cell);
+                    let centre = Point::new(self.x0 + (cx as f64 + 0.5) * cell, cyf);
                     if inside(b, f.to_local(centre)) {
-                        let r = &mut self.cells[cy * self.nx + cx];
-                        *r = (r.0.min(i as u32), r.1.max(i as u32));
+                        let r = &mut self.cells[(cy * self.nx + cx) * self.slots + k];
+                        *r = (r.0.min(i as u16), r.1.max(i as u16));
                     }
                 }
             }
         }
     }
 
-    /// The first and last sample at which the shape may hold car-frame
-    /// point `p` (the first exceeds the last when it never does).
-    pub(super) fn range(&self, p: Point) -> (u32, u32) {
+    /// Every tentacle's first and last sample at which the shape may hold
+    /// car-frame point `p` (the first exceeds the last when it never
+    /// does); `None` outside the grid, where no tentacle's shape holds it.
+    pub(super) fn cell(&self, p: Point) -> Option<&[(u16, u16)]> {
         let fx = (p.x - self.x0) * self.inv_cell;
         let fy = (p.y - self.y0) * self.inv_cell;
         // Written so that NaN lands outside too.
         if !(fx >= 0.0 && fy >= 0.0 && fx < self.nx as f64 && fy < self.ny as f64) {
-            return EMPTY;
+            return None;
         }
-        self.cells
-            .get(fy as usize * self.nx + fx as usize)
-            .copied()
-            .unwrap_or(EMPTY)
+        let at = (fy as usize * self.nx + fx as usize) * self.slots;
+        self.cells.get(at..at + self.slots)
+    }
+
+    /// Tentacle `k`'s range of [`Grid::cell`].
+    pub(super) fn range(&self, p: Point, k: usize) -> (u16, u16) {
+        self.cell(p).and_then(|c| c.get(k)).copied().unwrap_or(EMPTY)
     }
 }

@@ -158,19 +158,20 @@ proptest! {
         let want = reference(&local, &fresh, spacing, length, &antenna, &body);
         // Without a swept region: the polar candidates.
         prop_assert_eq!(predict_local(&local, &fresh, spacing, length, &antenna, &body), want);
-        let swept = fresh.clone();
-        prop_assert!(swept.swept(&body, &antenna).is_some(), "finite tentacles get a region");
-        prop_assert_eq!(predict_local(&local, &swept, spacing, length, &antenna, &body), want);
-        prop_assert_eq!(free_length_local(&local, &swept, spacing, length, &body), want.free_length);
+        let set = alone(&fresh, spacing, length);
+        prop_assert!(set.swept(&body, &antenna).is_some(), "finite tentacles get a region");
+        let swept = &set.tentacles[0];
+        prop_assert_eq!(predict_local(&local, swept, spacing, length, &antenna, &body), want);
+        prop_assert_eq!(free_length_local(&local, swept, spacing, length, &body), want.free_length);
         // Another body or antenna than the region's: the polar candidates again.
         let other = Body::new(body_length + 1.0, body_width);
         prop_assert_eq!(
-            free_length_local(&local, &swept, spacing, length, &other),
+            free_length_local(&local, swept, spacing, length, &other),
             reference(&local, &fresh, spacing, length, &antenna, &other).free_length
         );
         let wider = AntennaShape::front_rectangle(antenna_length, antenna_width + 1.0);
         prop_assert_eq!(
-            predict_local(&local, &swept, spacing, length, &wider, &body),
+            predict_local(&local, swept, spacing, length, &wider, &body),
             reference(&local, &fresh, spacing, length, &wider, &body)
         );
     }
@@ -198,19 +199,34 @@ proptest! {
     }
 }
 
+/// A set of one tentacle (a copy of `t`).
+fn alone(t: &Tentacle, spacing: f64, length: f64) -> TentacleSet {
+    TentacleSet {
+        tentacles: alloc::vec![t.clone()],
+        spacing,
+        length,
+    }
+}
+
 #[test]
 fn a_tentacle_with_a_region_equals_its_copy_without() {
-    let t = Tentacle::new(Side::Left, 60.0, 120.0, 2.0);
-    let u = t.clone();
-    assert!(
-        t.swept(&Body::new(31.0, 25.0), &AntennaShape::front_rectangle(65.0, 38.0))
-            .is_some()
-    );
-    assert_eq!(t, u);
-    // The region is kept for the shapes it was built for only.
-    assert!(
-        t.swept(&Body::new(30.0, 24.0), &AntennaShape::front_rectangle(65.0, 38.0))
-            .is_none()
+    let set = TentacleSet::new(60.0, 1.3, 2, 120.0, 2.0);
+    let copy = set.clone();
+    let (body, antenna) = (Body::new(31.0, 25.0), AntennaShape::front_rectangle(65.0, 38.0));
+    assert!(set.swept(&body, &antenna).is_some());
+    assert_eq!(set, copy);
+    // The regions are kept for the shapes they were built for only.
+    assert!(set.swept(&Body::new(30.0, 24.0), &antenna).is_none());
+    // A set mixing tentacles of two sets predicts each on its own.
+    let mut mixed = copy.clone();
+    assert!(copy.swept(&body, &antenna).is_some());
+    mixed.tentacles[1] = set.tentacles[1].clone();
+    assert!(mixed.swept(&body, &antenna).is_none());
+    let pose = Pose::new(3.0, -2.0, 0.4);
+    let world = [Point::new(40.0, 10.0), Point::new(60.0, -30.0), Point::new(20.0, 14.0)];
+    assert_eq!(
+        predict(&pose, &world, &mixed, &antenna, &body),
+        predict(&pose, &world, &set, &antenna, &body)
     );
 }
 
@@ -220,10 +236,11 @@ fn a_degenerate_tentacle_gets_no_region_and_still_predicts() {
     let t = Tentacle::new(Side::Right, 0.0, 10.0, 1.0);
     let body = Body::new(30.0, 24.0);
     let antenna = AntennaShape::front_rectangle(65.0, 38.0);
-    assert!(t.swept(&body, &antenna).is_none());
+    let set = alone(&t, 1.0, 10.0);
+    assert!(set.swept(&body, &antenna).is_none());
     let local = [Point::new(5.0, 0.0)];
     assert_eq!(
-        predict_local(&local, &t, 1.0, 10.0, &antenna, &body),
+        predict_local(&local, &set.tentacles[0], 1.0, 10.0, &antenna, &body),
         reference(&local, &t, 1.0, 10.0, &antenna, &body)
     );
 }
