@@ -130,8 +130,12 @@ impl AntennaReading {
 /// Reads every antenna against the sensed obstacle points (world frame).
 pub fn detect(pose: &Pose, points: &[Point], antennae: &[Antenna], body: &Body) -> Vec<AntennaReading> {
     let mut out = alloc::vec![AntennaReading::CLEAR; antennae.len()];
+    // `Pose::to_local` with the pose's sine and cosine taken once, not per
+    // point: the same arithmetic, so the same bits.
+    let (s, c) = (libm::sin(pose.theta), libm::cos(pose.theta));
     for &p in points {
-        let local = pose.to_local(p);
+        let (dx, dy) = (p.x - pose.x, p.y - pose.y);
+        let local = Point::new(c * dx + s * dy, -s * dx + c * dy);
         for (reading, antenna) in out.iter_mut().zip(antennae) {
             if !antenna.shape.contains_local(local) {
                 continue;
