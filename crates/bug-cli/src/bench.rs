@@ -5,7 +5,8 @@
 //!   the distance-field marcher, a fan per pose as the sensor casts a scan,
 //!   from deterministic random free poses;
 //! - `steps_per_s`: full `Simulation::step()` (all seven blocks) of arc Bug
-//!   once it is boundary following on the default scenario;
+//!   once it is boundary following on the default scenario; the same for
+//!   every algorithm in `steps_per_s_by_algorithm` (with the mode measured);
 //! - `runs_per_s`: whole default scenarios at step 1.0, per algorithm.
 //!
 //! Each figure is the median of five samples of `--seconds / 5` each.
@@ -140,8 +141,18 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
     let rays = rays_per_s(&map, budget);
     let (steps, mode) = steps_per_s(&map, step_kind, budget)?;
     let mut runs = serde_json::Map::new();
+    let mut steps_by = serde_json::Map::new();
     for &k in &algorithms {
         runs.insert(k.name().to_string(), serde_json::json!(runs_per_s(&map, k, budget)?));
+        let (rate, mode) = if k == step_kind {
+            (steps, mode)
+        } else {
+            steps_per_s(&map, k, budget)?
+        };
+        steps_by.insert(
+            k.name().to_string(),
+            serde_json::json!({ "steps_per_s": rate, "mode": mode.name() }),
+        );
     }
     let cpus = std::thread::available_parallelism().map_or(1, usize::from);
     if args.json {
@@ -153,6 +164,7 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
             "steps_per_s": steps,
             "steps_algorithm": step_kind.name(),
             "steps_mode": mode.name(),
+            "steps_per_s_by_algorithm": steps_by,
             "runs_per_s": runs,
         });
         println!("{v}");
@@ -164,11 +176,13 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
     );
     println!("{:<50} {:>14}", "figure", "per second");
     println!("{:<50} {:>14.0}", "rays (180-ray fans, range 150)", rays);
-    println!(
-        "{:<50} {:>14.0}",
-        format!("steps ({}, {})", step_kind.name(), mode.name()),
-        steps
-    );
+    for (name, v) in &steps_by {
+        println!(
+            "{:<50} {:>14.0}",
+            format!("steps ({name}, {})", v["mode"].as_str().unwrap_or("?")),
+            v["steps_per_s"].as_f64().unwrap_or(0.0)
+        );
+    }
     for (name, v) in &runs {
         println!(
             "{:<50} {:>14.2}",

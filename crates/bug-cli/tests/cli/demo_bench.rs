@@ -41,12 +41,17 @@ fn bench_json_has_every_figure() {
     assert!(v["steps_per_s"].as_f64().is_some_and(|r| r > 0.0), "{v}");
     assert_eq!(v["steps_algorithm"], "arc-bug");
     let runs = v["runs_per_s"].as_object().expect("runs object");
+    let steps = v["steps_per_s_by_algorithm"].as_object().expect("steps object");
     for name in bug_algorithms() {
         assert!(
             runs.get(name).and_then(|r| r.as_f64()).is_some_and(|r| r > 0.0),
             "{name}: {v}"
         );
+        let s = &steps[name];
+        assert!(s["steps_per_s"].as_f64().is_some_and(|r| r > 0.0), "{name}: {v}");
+        assert!(s["mode"].as_str().is_some(), "{name}: {v}");
     }
+    assert_eq!(steps["arc-bug"]["steps_per_s"], v["steps_per_s"]);
     let table = assert_ok(&run_in(t.path(), &["bench", "--seconds", "0.1"]));
     assert!(table.contains("rays (180-ray fans, range 150)"), "{table}");
     assert_error(
