@@ -214,7 +214,7 @@ fn predict_all(local: &[Point], sw: &Swept, spacing: f64, length: f64, held_at_s
 }
 
 /// One tentacle, by its share of the swept regions if it has one for these
-/// shapes, else by its polar candidates.
+/// shapes, else by the samples each point's polar coordinates allow.
 fn predict_one(
     local: &[Point],
     tentacle: &Tentacle,
@@ -224,30 +224,17 @@ fn predict_one(
     body: &Body,
     held_at_start: bool,
 ) -> TentaclePrediction {
-    let Some((sw, k)) = tentacle.swept_for(body, Some(antenna)) else {
-        return predict_circle(local, tentacle, spacing, length, antenna, body, held_at_start);
-    };
-    let hit = body_hit_of(local, sw, k);
-    let pending: Option<Vec<(Point, (u16, u16))>> = held_at_start.then(|| {
-        local
-            .iter()
-            .map(|&p| (p, sw.antenna_grid.range(p, k)))
-            .filter(|&(_, (lo, hi))| lo <= hi)
-            .collect()
-    });
-    prediction(sw, k, hit, pending.as_deref(), spacing, length)
-}
-
-/// [`predict_local`] by the samples each point's polar coordinates allow.
-fn predict_circle(
-    local: &[Point],
-    tentacle: &Tentacle,
-    spacing: f64,
-    length: f64,
-    antenna: &AntennaShape,
-    body: &Body,
-    held_at_start: bool,
-) -> TentaclePrediction {
+    if let Some((sw, k)) = tentacle.swept_for(body, Some(antenna)) {
+        let hit = body_hit_of(local, sw, k);
+        let pending: Option<Vec<(Point, (u16, u16))>> = held_at_start.then(|| {
+            local
+                .iter()
+                .map(|&p| (p, sw.antenna_grid.range(p, k)))
+                .filter(|&(_, (lo, hi))| lo <= hi)
+                .collect()
+        });
+        return prediction(sw, k, hit, pending.as_deref(), spacing, length);
+    }
     let samples = &tentacle.samples;
     let circle = Circle::new(tentacle, spacing, samples.len());
     let hit = first_body_hit(local, tentacle, &circle, body);

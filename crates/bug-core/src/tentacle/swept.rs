@@ -90,14 +90,15 @@ pub(super) struct Grid {
 }
 
 /// A shape's car-frame bounding box: x from, x to, y from, y to.
-type Bounds = [f64; 4];
+pub(super) type Bounds = [f64; 4];
 
 fn body_bounds(b: &Body) -> Bounds {
     let (hl, hw) = (b.length / 2.0, b.width / 2.0);
     [-hl, hl, -hw, hw]
 }
 
-fn antenna_bounds(a: &AntennaShape) -> Bounds {
+/// The car-frame bounding box of an antenna: x from, x to, y from, y to.
+pub(super) fn antenna_bounds(a: &AntennaShape) -> Bounds {
     match *a {
         AntennaShape::FrontHalfDisc { radius } => [0.0, radius, -radius, radius],
         AntennaShape::Rectangle {

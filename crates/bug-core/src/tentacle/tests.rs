@@ -8,6 +8,7 @@ use alloc::vec::Vec;
 
 use proptest::prelude::*;
 
+use super::swept::antenna_bounds;
 use super::{Tentacle, TentaclePrediction, TentacleSet, free_length_local, predict, predict_local};
 use crate::antenna::AntennaShape;
 use crate::collision::Body;
@@ -114,18 +115,6 @@ fn edge_points(t: &Tentacle, shape: [f64; 4], picks: &[(usize, usize, f64)]) -> 
         .collect()
 }
 
-fn antenna_box(a: &AntennaShape) -> [f64; 4] {
-    match *a {
-        AntennaShape::FrontHalfDisc { radius } => [0.0, radius, -radius, radius],
-        AntennaShape::Rectangle {
-            x_min,
-            x_max,
-            y_min,
-            y_max,
-        } => [x_min, x_max, y_min, y_max],
-    }
-}
-
 proptest! {
     #[test]
     fn the_swept_region_gives_what_testing_every_sample_gives(
@@ -154,7 +143,7 @@ proptest! {
             .map(|&(x, y)| if on_grid { Point::new(x.round(), y.round()) } else { Point::new(x, y) })
             .collect();
         local.extend(edge_points(&fresh, [-hl, hl, -hw, hw], &picks));
-        local.extend(edge_points(&fresh, antenna_box(&antenna), &picks));
+        local.extend(edge_points(&fresh, antenna_bounds(&antenna), &picks));
         let want = reference(&local, &fresh, spacing, length, &antenna, &body);
         // Without a swept region: the polar candidates.
         prop_assert_eq!(predict_local(&local, &fresh, spacing, length, &antenna, &body), want);
