@@ -119,8 +119,9 @@ pub fn body_collides(pose: &Pose, body: &Body, map: &OccupancyGrid) -> bool {
 /// with the distance field (a free cell whose centre is D cells from the
 /// nearest obstacle centre has free cells for fewer than D cells on either
 /// side), and an obstacle cell is skipped when a lower bound of its
-/// distance — the body's distance to the cell centre, less the cell's
-/// half-diagonal — exceeds the minimum so far by more than rounding.
+/// distance — the body's distance to the cell's bounding box in the body
+/// frame, which holds the cell — exceeds the minimum so far by more than
+/// rounding.
 pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -> f64 {
     let s = map.cell_size();
     let centre_clear = map.clearance_at(pose.position());
@@ -133,7 +134,8 @@ pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -
     let (c0, r0, c1, r1) = candidate_cells(pose, body, map, cap + s);
     let (sin, cos) = (libm::sin(pose.theta), libm::cos(pose.theta));
     let (hl, hw) = (body.length / 2.0, body.width / 2.0);
-    let cell_reach = s * core::f64::consts::FRAC_1_SQRT_2;
+    // The cell square's half-extent along either body axis.
+    let cell_reach = s / 2.0 * (libm::fabs(cos) + libm::fabs(sin));
     // parry's cuboid distance is exact to a few ulps of these magnitudes.
     let rounding = 1e-9 * (1.0 + cap.abs() + s + body.half_diagonal() + pose.x.abs() + pose.y.abs());
     let (width, height) = (i64::from(map.width()), i64::from(map.height()));
@@ -157,8 +159,9 @@ pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -
             col += 1;
             let (dx, dy) = (centre.x - pose.x, centre.y - pose.y);
             let (lx, ly) = (cos * dx + sin * dy, -sin * dx + cos * dy);
-            let (ex, ey) = ((libm::fabs(lx) - hl).max(0.0), (libm::fabs(ly) - hw).max(0.0));
-            if libm::sqrt(ex * ex + ey * ey) - cell_reach > best + rounding {
+            let gx = (libm::fabs(lx) - hl - cell_reach).max(0.0);
+            let gy = (libm::fabs(ly) - hw - cell_reach).max(0.0);
+            if libm::sqrt(gx * gx + gy * gy) > best + rounding {
                 continue;
             }
             let cell_iso = nalgebra::Isometry2::translation(centre.x, centre.y);
