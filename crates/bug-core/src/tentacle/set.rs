@@ -4,13 +4,25 @@
 //! Entry points: [`TentacleSet`] (built from a run's [`Params`] by
 //! [`TentacleSet::from_params`]) and its [`Tentacle`]s.
 
+use alloc::sync::Arc;
 use alloc::vec::Vec;
+use core::cell::OnceCell;
+use core::fmt;
 
+use super::swept::Swept;
+use crate::antenna::AntennaShape;
+use crate::collision::Body;
 use crate::geom::{Point, Pose, Side};
 use crate::params::Params;
 
 /// One candidate turning path, in the car frame.
-#[derive(Debug, Clone, PartialEq)]
+///
+/// The first [`super::predict`] with a set builds its tentacles' swept
+/// regions for that body and antenna, and each tentacle keeps a share
+/// (also in its clones); later predictions and [`super::free_length_local`]
+/// with the same body use it. The region is built from `samples`: to
+/// change a tentacle, build a new one.
+#[derive(Clone)]
 pub struct Tentacle {
     /// Turning side.
     pub side: Side,
@@ -19,6 +31,27 @@ pub struct Tentacle {
     /// Poses along the arc in the car frame at arc lengths `spacing`,
     /// 2·`spacing`, … up to the tentacle length.
     pub samples: Vec<Pose>,
+    /// The set's swept regions and this tentacle's index among them, once
+    /// a prediction has needed them.
+    swept: OnceCell<(Arc<Swept>, usize)>,
+}
+
+/// Tentacles are equal when their paths are: the kept swept region is a
+/// cache of the samples.
+impl PartialEq for Tentacle {
+    fn eq(&self, other: &Self) -> bool {
+        self.side == other.side && self.radius == other.radius && self.samples == other.samples
+    }
+}
+
+impl fmt::Debug for Tentacle {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("Tentacle")
+            .field("side", &self.side)
+            .field("radius", &self.radius)
+            .field("samples", &self.samples)
+            .finish_non_exhaustive()
+    }
 }
 
 impl Tentacle {
@@ -35,7 +68,19 @@ impl Tentacle {
         let samples = (1..=sample_count(length, spacing))
             .map(|i| Self::pose_at(side, radius, spacing * i as f64))
             .collect();
-        Self { side, radius, samples }
+        Self {
+            side,
+            radius,
+            samples,
+            swept: OnceCell::new(),
+        }
+    }
+
+    /// The kept swept region and this tentacle's index in it, if it was
+    /// built for `body` (and `antenna`, when given).
+    pub(super) fn swept_for(&self, body: &Body, antenna: Option<&AntennaShape>) -> Option<(&Swept, usize)> {
+        let (sw, k) = self.swept.get()?;
+        (sw.body == *body && antenna.is_none_or(|a| sw.antenna == *a)).then_some((&**sw, *k))
     }
 
     /// The sample poses mapped into the world from the car's `pose`.
@@ -97,6 +142,29 @@ impl TentacleSet {
             Side::Left => k,
             Side::Right => per_side + k,
         }
+    }
+
+    /// The swept regions of all tentacles for `body` and `antenna`, built
+    /// on first call and kept with the tentacles; `None` when they hold
+    /// regions for other shapes or from other sets (each then predicts on
+    /// its own), or none can be built (non-finite samples).
+    pub(super) fn swept(&self, body: &Body, antenna: &AntennaShape) -> Option<&Swept> {
+        let first = self.tentacles.first()?;
+        if self.tentacles.iter().all(|t| t.swept.get().is_none()) {
+            let sw = Arc::new(Swept::build(&self.tentacles, body, antenna)?);
+            for (k, t) in self.tentacles.iter().enumerate() {
+                // Empty just now, so the value is taken.
+                let _ = t.swept.set((Arc::clone(&sw), k));
+            }
+        }
+        let (sw, _) = first.swept.get()?;
+        let whole = sw.tentacles() == self.tentacles.len()
+            && self
+                .tentacles
+                .iter()
+                .enumerate()
+                .all(|(k, t)| t.swept.get().is_some_and(|(s, i)| Arc::ptr_eq(s, sw) && *i == k));
+        (whole && sw.fits(body, antenna)).then_some(&**sw)
     }
 }
 
