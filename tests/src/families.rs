@@ -19,6 +19,10 @@
 //!   anywhere. Wider than the car, narrower than its circumdiameter 38.4, so
 //!   reach answers unsure (the inscribed disk passes, the circumscribed one
 //!   cannot): the car can pass only roughly aligned with the slit.
+//! - [`Family::Boxed`]: the random rectangles of (b) with T inside a closed
+//!   square ring 4 thick, 50 across inside (a map whose S lies within 55
+//!   of T, Chebyshev, is replaced by the one of the seed plus 10 000).
+//!   Intended verdict: no.
 //!
 //! Every scenario uses the patent's defaults with step 1.0 and a step limit
 //! of 200 000, the start heading toward T, and S and T at least 30 from
@@ -61,11 +65,19 @@ pub enum Family {
     Rooms,
     /// (d) a wall with a slit 1.4 × the car width.
     Slit,
+    /// T boxed in by a closed ring on a random rectangle map.
+    Boxed,
 }
 
 impl Family {
     /// The four, in the order.
-    pub const ALL: [Family; 4] = [Family::Doorway, Family::Rectangles, Family::Rooms, Family::Slit];
+    pub const ALL: [Family; 5] = [
+        Family::Doorway,
+        Family::Rectangles,
+        Family::Rooms,
+        Family::Slit,
+        Family::Boxed,
+    ];
 
     /// Short name for tables.
     pub fn name(self) -> &'static str {
@@ -74,6 +86,7 @@ impl Family {
             Family::Rectangles => "rectangles",
             Family::Rooms => "rooms",
             Family::Slit => "slit",
+            Family::Boxed => "boxed",
         }
     }
 
@@ -83,6 +96,7 @@ impl Family {
             Family::Doorway | Family::Rooms => Some(Reachable::Yes),
             Family::Rectangles => None,
             Family::Slit => Some(Reachable::Unsure),
+            Family::Boxed => Some(Reachable::No),
         }
     }
 
@@ -100,6 +114,7 @@ impl Family {
             }
             Family::Rooms => rooms(&mut rng, kind),
             Family::Slit => wall_with_gap(&mut rng, (SLIT, SLIT), false, kind),
+            Family::Boxed => boxed_goal(seed, kind),
         }
     }
 
@@ -240,4 +255,35 @@ fn rooms(rng: &mut TestRng, kind: AlgorithmKind) -> Scenario {
     };
     let (s, t) = (point_in(a), point_in(b));
     toward(map, s, t, kind)
+}
+
+/// The rectangle map of `seed` (or of `seed` + 10 000, + 20 000, … while S
+/// lies within 55 of T) with a closed square ring around T.
+fn boxed_goal(seed: u64, kind: AlgorithmKind) -> Scenario {
+    let (inner, wall) = (25, 4);
+    let mut scenario = Family::Rectangles.scenario(seed, kind);
+    let mut next = seed;
+    while {
+        let (dx, dy) = (scenario.start.x - scenario.goal.x, scenario.start.y - scenario.goal.y);
+        dx.abs().max(dy.abs()) < f64::from(inner + wall + 26)
+    } {
+        next += 10_000;
+        scenario = Family::Rectangles.scenario(next, kind);
+    }
+    let (tx, ty) = (scenario.goal.x as i64, scenario.goal.y as i64);
+    let rows = i64::from(scenario.map.height());
+    let (x0, x1) = (tx - i64::from(inner + wall), tx + i64::from(inner + wall));
+    let (y0, y1) = (ty - i64::from(inner + wall), ty + i64::from(inner + wall));
+    let w = i64::from(wall);
+    scenario.map.edit(|e| {
+        for (a, b, c, d) in [
+            (x0, x1, y0, y0 + w),
+            (x0, x1, y1 - w, y1),
+            (x0, x0 + w, y0, y1),
+            (x1 - w, x1, y0, y1),
+        ] {
+            e.fill_rect(a, rows - d, b - 1, rows - 1 - c, true);
+        }
+    });
+    scenario
 }

@@ -69,6 +69,11 @@ fn slit_family_is_unsure_on_every_map() {
 }
 
 #[test]
+fn boxed_family_is_cut_off_on_every_map() {
+    assert_eq!(check(Family::Boxed)[2], FAMILY_MAPS);
+}
+
+#[test]
 fn families_differ_by_seed() {
     for family in Family::ALL {
         assert_ne!(

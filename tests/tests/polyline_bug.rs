@@ -107,12 +107,13 @@ fn check_map(name: &str, step: f64) -> Report {
             assert!((rep.path_length - 280.0).abs() < 1.0, "{}", rep.path_length);
             assert!(rep.hits.is_empty() && rep.leaves.is_empty());
         }
-        // The slit (34 wide at y 128..162) is narrower than the 48 the
-        // boundary following keeps clear (Dscs radius 24 both sides), and
-        // the wall spans the whole height: the lap round the start's side
-        // closes with T outside. Arc Bug threads it (tests/arc_bug.rs).
+        // The slit (34 wide at y 128..162) is narrower than the Dscs
+        // diameter 48 but wider than the body's corridor (24 + 2 × 2); the
+        // wall spans the whole height, so reaching T means threading the
+        // slit, and the overlap checker (assert_sound) says it was done
+        // without touching its sides.
         "narrow_slit" => {
-            assert_eq!(o, Outcome::Unreachable);
+            assert_eq!(o, Outcome::Goal);
             assert_first_hit(name, &r, 190.0);
         }
         "u_trap" => {

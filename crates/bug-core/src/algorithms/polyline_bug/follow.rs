@@ -8,9 +8,11 @@ use core::f64::consts::PI;
 use crate::action::{Event, Mode, Outcome};
 use crate::algorithms::go_to_goal::ALIGN_TOLERANCE;
 use crate::algorithms::{Circuit, LeaveView, Transition};
+use crate::drive::Motion;
 use crate::geom::Side;
 
-use super::{DRIVE_TOLERANCE, PolylineBug, State, Step, Toward, View};
+use super::view::OPEN_SIDE_FIRST;
+use super::{DRIVE_TOLERANCE, PolylineBug, RETRACE_TURN, State, Step, Toward, View};
 
 impl PolylineBug {
     /// The leave check and lap bookkeeping of the boundary following,
@@ -20,7 +22,7 @@ impl PolylineBug {
         let mut state = self.state;
         if matches!(
             state,
-            State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. }
+            State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
         ) && let Some(c) = self.circuit
         {
             if self.leave_holds(v, &c) {
@@ -37,10 +39,11 @@ impl PolylineBug {
             (State::GoToGoal, _) => self.go_to_goal(v, events),
             (State::AvoidTurn { turned }, Some(c)) => self.avoid_turn(v, c, turned),
             (State::Straight { walked }, Some(_)) => self.straight_segment(v, walked),
-            (State::ApproachTurn { turned }, Some(c)) => self.approach_turn(v, c, turned),
+            (State::ApproachTurn { turned, into_gap }, Some(c)) => self.approach_turn(v, c, turned, into_gap),
+            (State::Retrace, Some(_)) => self.retrace(v),
             // Boundary following always has its circuit; without one, head
             // for the goal again.
-            (State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. }, None) => {
+            (State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace, None) => {
                 Transition::Enter(State::Align)
             }
             (State::Finished(_), _) => Transition::Enter(state),
@@ -94,13 +97,18 @@ impl PolylineBug {
         };
         let obstacle = if obstacle_left { Side::Left } else { Side::Right };
         self.circuit = Some(Circuit::new(v.pose.position(), v.goal, obstacle));
+        self.separating_laps = 0;
         self.lap.clear();
         self.lap.push(v.pose.position());
     }
 
     pub(super) fn avoid_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
         let full = 2.0 * PI;
-        if !v.outer_hit || (turned >= full && !v.contact) {
+        let can_walk = self
+            .walk_length(v, self.straight_distance)
+            .and_then(|d| self.straight(&v.pose, d, Mode::Straight))
+            .is_some();
+        if turned >= 0.0 && can_walk && (!v.outer_hit || turned >= full) {
             return Transition::Enter(State::Straight { walked: 0.0 });
         }
         if turned >= 2.0 * full {
@@ -114,7 +122,7 @@ impl PolylineBug {
                     turned: turned + self.max_turn,
                 },
             ),
-            None => Transition::Enter(State::Finished(Outcome::Stuck)),
+            None => self.unwedge(v, turned),
         }
     }
 
@@ -123,28 +131,90 @@ impl PolylineBug {
             return Transition::Enter(State::AvoidTurn { turned: 0.0 });
         }
         let left = self.straight_distance - walked;
-        if left <= 1e-12 {
-            return Transition::Enter(State::ApproachTurn { turned: 0.0 });
+        // The boundary opens on the obstacle's side (a doorway's mouth, a
+        // corner): approach-turn now, not after the rest of the segment.
+        if left <= 1e-12 || (v.side_open && walked > 0.0) {
+            return Transition::Enter(State::ApproachTurn {
+                turned: 0.0,
+                into_gap: v.side_open,
+            });
         }
-        let d = self.step.min(left).min(v.free);
+        let Some(d) = self.walk_length(v, left) else {
+            return Transition::Enter(State::AvoidTurn { turned: 0.0 });
+        };
         match self.straight(&v.pose, d, Mode::Straight) {
             Some(act) => Transition::Act(act, State::Straight { walked: walked + d }),
             None => Transition::Enter(State::AvoidTurn { turned: 0.0 }),
         }
     }
 
-    pub(super) fn approach_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
+    /// Wedged (the avoid-turn would sweep the body onto a point): a step
+    /// ahead where the corridor is free makes room; else retrace.
+    fn unwedge(&mut self, v: &View, turned: f64) -> Step {
+        match self
+            .walk_length(v, self.step)
+            .and_then(|d| self.straight(&v.pose, d, Mode::Straight))
+        {
+            Some(act) => Transition::Act(act, State::AvoidTurn { turned }),
+            None => Transition::Enter(State::Retrace),
+        }
+    }
+
+    /// Undoes the last motion of the following (the way in, which the body
+    /// swept clear) until the car can turn freely, then avoid-turns at
+    /// least `RETRACE_TURN`; stuck when nothing is left to undo.
+    pub(super) fn retrace(&mut self, v: &View) -> Step {
+        if self.turnable_at(v.pose.position()) {
+            return Transition::Enter(State::AvoidTurn { turned: -RETRACE_TURN });
+        }
+        let back = match self.retrace.pop() {
+            Some(Motion::Straight { distance }) => self.straight(&v.pose, -distance, Mode::Straight),
+            Some(Motion::Turn { angle }) => self.turn(&v.pose, -angle, Mode::AvoidTurn),
+            _ => None,
+        };
+        match back {
+            Some(act) => {
+                self.retracing = true;
+                Transition::Act(act, State::Retrace)
+            }
+            None => Transition::Enter(State::Finished(Outcome::Stuck)),
+        }
+    }
+
+    /// How far a straight step of the following may go, at most `left`:
+    /// by F, and never to a place where the car cannot turn unless a place
+    /// to turn lies further ahead (through a doorway the body fits). None
+    /// when the car must avoid-turn instead.
+    fn walk_length(&self, v: &View, left: f64) -> Option<f64> {
+        if v.contact {
+            return None;
+        }
+        let d = self.step.min(left).min(v.free);
+        let next = v.pose.position() + v.pose.forward() * d;
+        if self.turnable_at(next) || v.go_ahead > d {
+            return Some(d);
+        }
+        (v.go_ahead > self.contact_slack()).then_some(v.go_ahead)
+    }
+
+    pub(super) fn approach_turn(&mut self, v: &View, c: Circuit, turned: f64, into_gap: bool) -> Step {
         if v.contact {
             return Transition::Enter(State::AvoidTurn { turned: 0.0 });
         }
         let remaining = self.approach_angle - turned;
-        if remaining <= 1e-12 {
+        if remaining <= 1e-12 || (into_gap && turned >= OPEN_SIDE_FIRST && v.ahead_open) {
             return Transition::Enter(State::Straight { walked: 0.0 });
         }
         let sign = c.approach_side().sign();
         let angle = self.max_turn.min(remaining);
         match self.turn(&v.pose, sign * angle, Mode::ApproachTurn) {
-            Some(act) => Transition::Act(act, State::ApproachTurn { turned: turned + angle }),
+            Some(act) => Transition::Act(
+                act,
+                State::ApproachTurn {
+                    turned: turned + angle,
+                    into_gap,
+                },
+            ),
             None => Transition::Enter(State::Straight { walked: 0.0 }),
         }
     }
@@ -157,6 +227,11 @@ impl PolylineBug {
         let Some(Toward { pass, go }) = v.toward else {
             return false;
         };
+        // Leaving means an align-turn first: not where the car cannot turn
+        // (between the jambs of a doorway).
+        if !self.can_rotate(&v.pose, v.goal_error) {
+            return false;
+        }
         self.leave.holds(&LeaveView {
             position: v.pose.position(),
             goal: v.goal,

@@ -70,13 +70,20 @@ impl PolylineBug {
         self.circuit.as_mut().is_some_and(|c| c.observe(here, radius))
     }
 
-    /// A closed lap: `unreachable` when it separates the car from T, or
-    /// after a second lap; otherwise the following turns round once. The
-    /// state the car is in next.
+    /// A closed lap. One lap that separates the car from T is not enough:
+    /// the lap of a follower that slipped through a door to a neighbouring
+    /// wall can look like one that cuts T off. So every closed lap turns
+    /// the following round, and the second lap from this H that separates
+    /// the car from T (either way round) ends the run `unreachable`; the
+    /// step limit bounds a follower that never closes such a lap. The state
+    /// the car is in next.
     pub(super) fn close_lap(&mut self, v: &View, c: Circuit) -> State {
         let obstacle_left = c.obstacle == Side::Left;
-        if c.turned_round || separates(&self.lap, obstacle_left, v.goal) {
-            return State::Finished(Outcome::Unreachable);
+        if separates(&self.lap, obstacle_left, v.goal) {
+            self.separating_laps += 1;
+            if self.separating_laps >= 2 {
+                return State::Finished(Outcome::Unreachable);
+            }
         }
         let mut round = c;
         round.turn_round();

@@ -20,10 +20,11 @@
 //!
 //! # Distances ([`Reach`])
 //! - **F**, the free distance (可自由行走的距离): how far the car can drive
-//!   ahead before Dscs touches a sensed point of the strip |y| ≤
-//!   `rect_width`/2 (a point (x, y) enters the pushed half-disc after
-//!   x − √(r_s² − y²)), capped at `sensor_range` − r_s. Boundary
-//!   following walks by it.
+//!   ahead before Dscs touches a sensed point of the body's corridor |y| ≤
+//!   `car_width`/2 + `PASS_MARGIN` (a point (x, y) enters the pushed
+//!   half-disc after x − √(r_s² − y²)), capped at `sensor_range` − r_s.
+//!   Boundary following walks by it, and "Dscs touches" and "Dscb sees"
+//!   count only the corridor's points (see "Doorways" below).
 //! - **pass**: how far the body, `PASS_MARGIN` wider on each side, can
 //!   drive ahead. "D(X,T) ≤ F, the way is free" is read with it: T is in
 //!   sight and the body fits all the way to it.
@@ -58,13 +59,36 @@
 //! The car records its path from H. When it comes back within
 //! `large_arc_radius` of H after having been more than twice that far,
 //! with no leave in between, it has closed a lap (Bug-family
-//! completeness). The lap is believed only if it separates the car from T
-//! (module `lap`): T inside the loop when the loop goes round the obstacle,
-//! outside when it goes round the inside of an enclosure. Then the run
-//! ends `unreachable`. A loop that does neither means the follower slipped
-//! to a neighbouring obstacle across a gap near the Dscs diameter. The car
-//! then turns round and follows the other way once; a second closed lap
-//! ends the run `unreachable` all the same, so the run is bounded.
+//! completeness). A lap separates the car from T (module `lap`) when T
+//! lies inside the loop and the loop goes round the obstacle, or outside
+//! and it goes round the inside of an enclosure. Every closed lap turns
+//! the following round; the second separating lap from the same H ends
+//! the run `unreachable`. One is not enough: a follower that slipped
+//! through a door onto a neighbouring wall can close a loop that looks
+//! like one. A follower that never closes a second such lap runs into
+//! the step limit, never into a false `unreachable`.
+//!
+//! # Doorways (our reading; issue 12)
+//! The patent's half-discs are 48 and 52 across, twice the car's width:
+//! counted whole, they close every doorway under about 50 and the follower
+//! circles past it. So while following, Dscs and Dscb count only the
+//! points in the body's corridor (the car's width plus `PASS_MARGIN` each
+//! side); the jambs of a doorway the body fits through do not stop it.
+//! Three rules keep that safe and make it find the door:
+//! - a straight step never ends where the car could not turn on the spot
+//!   (no remembered point within `turn_radius`) unless go, the last place
+//!   to turn before the corridor is blocked, lies further ahead;
+//! - while walking straight, when the body's corridor along some heading
+//!   20°–90° toward the obstacle is free for the Dscb diameter (a door's
+//!   mouth, a corner), the approach-turn starts at once and stops at the
+//!   first heading whose corridor ahead is free that far;
+//! - a wedged car (its avoid-turn refused by the guard) steps ahead if the
+//!   corridor allows, else retraces its last motions (the way in, swept
+//!   clear by its own body) until it can turn freely, then avoid-turns at
+//!   least `RETRACE_TURN` before it may walk again.
+//!
+//! The leave condition also needs the align-turn toward T to be allowed by
+//! the guard at X, so the car does not leave between the jambs.
 //!
 //! # Safety
 //! Straight steps never exceed F (boundary following) or go (go-to-goal),
@@ -122,9 +146,11 @@
 //! - A Dscs contact during an approach-turn ends it with an avoid-turn, as
 //!   a contact while walking straight does.
 //! - An avoid-turn that finds no heading clearing Dscb in a full turn
-//!   takes the first heading that clears Dscs. After a second full turn
-//!   the run ends `stuck`, as it does when the guard refuses an align- or
-//!   avoid-turn. A refused approach-turn walks straight instead.
+//!   takes the first heading it can walk from. After a second full turn
+//!   the run ends `stuck`, as it does when the guard refuses an
+//!   align-turn. A refused approach-turn walks straight instead.
+//! - A refused avoid-turn is handled as in "Doorways"; the run ends
+//!   `stuck` only when neither a step ahead nor a retrace is possible.
 //! - Thresholds: `straight_distance` (20), `approach_angle_deg` (90) and
 //!   `leave_margin` (1) keep their defaults from params. A margin of 1 is
 //!   more than the contact slack (a quarter step), so H never qualifies
@@ -189,6 +215,13 @@ pub(crate) const PASS_MARGIN: f64 = 2.0;
 /// sampling of a boundary between two rays).
 pub(crate) const ROTATE_MARGIN: f64 = 1.0;
 
+/// Motions of the boundary following a wedged car can retrace.
+pub(crate) const RETRACE_MOTIONS: usize = 256;
+
+/// Heading an avoid-turn after a retrace must turn before it may end (30°),
+/// so the car does not drive straight back into the wedge.
+pub(crate) const RETRACE_TURN: f64 = PI / 6.0;
+
 /// Decisions one cycle may chain (state changes that move nothing) before
 /// it must produce a motion; more means the states refuse every motion.
 const MAX_TRANSITIONS: usize = 8;
@@ -215,7 +248,13 @@ pub enum State {
     ApproachTurn {
         /// Angle turned in this approach-turn.
         turned: f64,
+        /// Turning into an opening of the boundary: stop where the body's
+        /// corridor ahead is free.
+        into_gap: bool,
     },
+    /// Wedged in boundary following: undoing the last motions, the way
+    /// in, back to a place where the car can turn freely.
+    Retrace,
     /// The run is over.
     Finished(Outcome),
 }
@@ -245,6 +284,17 @@ pub struct PolylineBug {
     lap_radius: f64,
     straight_distance: f64,
     approach_angle: f64,
+    /// Free length of the side corridor that makes the side open: the Dscb
+    /// diameter.
+    open_side: f64,
+    /// The last motions of the boundary following, newest last (at most
+    /// `RETRACE_MOTIONS`): the way back a wedged car retraces, which its
+    /// body swept clear on the way in.
+    retrace: Vec<Motion>,
+    /// This cycle's motion retraces one: not to be recorded.
+    retracing: bool,
+    /// Closed laps from the current H that separated the car from T.
+    separating_laps: u32,
     /// The leave rule: VisBug or DistBug, both a margin closer to T than
     /// the last leave point.
     leave: VisOrDist,
@@ -302,6 +352,10 @@ impl PolylineBug {
             lap_radius: params.large_arc_radius,
             straight_distance: params.straight_distance,
             approach_angle: params.approach_angle_deg * PI / 180.0,
+            open_side: 2.0 * params.large_arc_radius,
+            retrace: Vec::new(),
+            retracing: false,
+            separating_laps: 0,
             leave: VisOrDist {
                 dist: DistBug {
                     margin: params.leave_margin,
@@ -309,6 +363,23 @@ impl PolylineBug {
                 },
                 progress: Progress::Both,
             },
+        }
+    }
+
+    /// Keeps the boundary following's motions for retracing (not the
+    /// retracing ones themselves); other phases forget them.
+    fn record(&mut self, motion: Motion) {
+        let following = matches!(
+            self.state,
+            State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
+        );
+        if !following {
+            self.retrace.clear();
+        } else if !core::mem::take(&mut self.retracing) {
+            if self.retrace.len() == RETRACE_MOTIONS {
+                self.retrace.remove(0);
+            }
+            self.retrace.push(motion);
         }
     }
 
@@ -375,6 +446,7 @@ impl Algorithm for PolylineBug {
             }
             let step = self.decide_state(&view, &mut events);
             if let Some((motion, mode)) = step.apply(&mut self.state) {
+                self.record(motion);
                 return Decision {
                     events,
                     ..Decision::new(motion, mode)

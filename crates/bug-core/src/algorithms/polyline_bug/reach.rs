@@ -14,6 +14,8 @@ use crate::params::Params;
 pub struct Reach {
     /// Dscs radius r_s.
     pub inner_radius: f64,
+    /// Dscb radius r_b.
+    pub outer_radius: f64,
     /// Half-width of the strip F is measured in (`rect_width` / 2).
     pub strip_half_width: f64,
     /// Half the body length: the body's front edge.
@@ -32,6 +34,7 @@ impl Reach {
         let body = params.body();
         Self {
             inner_radius: params.small_arc_radius,
+            outer_radius: params.large_arc_radius,
             strip_half_width: params.rect_width / 2.0,
             half_length: body.length / 2.0,
             pass_half_width: body.width / 2.0 + PASS_MARGIN,
@@ -65,6 +68,23 @@ impl Reach {
     /// empty strip is known to be empty).
     pub fn free_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
         self.inner_sweep(pose, points, false)
+    }
+
+    /// F of the boundary following: how far the car can drive ahead before
+    /// Dscs touches a point in the body's corridor (`PASS_MARGIN` each
+    /// side), capped as [`Reach::free_distance`]. Points beside the
+    /// corridor (the jambs of a doorway the body fits through) do not count.
+    pub fn corridor_free_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
+        self.inner_sweep(pose, points, true)
+    }
+
+    /// Whether Dscb holds a point of the body's corridor.
+    pub fn outer_in_corridor(&self, pose: &Pose, points: &[Point]) -> bool {
+        let (r, hw) = (self.outer_radius, self.pass_half_width);
+        points.iter().any(|&p| {
+            let l = pose.to_local(p);
+            l.x >= 0.0 && libm::fabs(l.y) <= hw && l.x * l.x + l.y * l.y <= r * r
+        })
     }
 
     /// How far the body, with `PASS_MARGIN` each side, can drive ahead
@@ -144,6 +164,30 @@ mod tests {
         assert_eq!(r.free_distance(&pose, &out), 126.0);
         // Inside Dscs already: no free distance.
         assert_eq!(r.free_distance(&pose, &[Point::new(10.0, 30.0)]), 0.0);
+    }
+
+    #[test]
+    fn the_following_counts_only_the_body_corridor() {
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        let r = reach();
+        // A jamb 20 to the side, 30 ahead: inside the strip (26), so F
+        // stops where Dscs meets it, 30 − √(24² − 20²); outside the body's
+        // corridor (12 + 2), so the following's F ignores it (the cap,
+        // 150 − 24).
+        let jamb = [Point::new(30.0, 20.0)];
+        let strip = 30.0 - (24.0f64 * 24.0 - 400.0).sqrt();
+        assert!((r.free_distance(&pose, &jamb) - strip).abs() < 1e-12);
+        assert_eq!(r.corridor_free_distance(&pose, &jamb), 126.0);
+        // 10 to the side is in the corridor: both stop at 30 − √(24² − 10²).
+        let inside = [Point::new(30.0, -10.0)];
+        let both = 30.0 - (24.0f64 * 24.0 - 100.0).sqrt();
+        assert!((r.corridor_free_distance(&pose, &inside) - both).abs() < 1e-12);
+        assert!((r.free_distance(&pose, &inside) - both).abs() < 1e-12);
+        // Dscb (26): (20, 10) is 22.4 away and in the corridor; (10, 20)
+        // is nearer (22.4) but beside it; (25, 10) is 26.9 away.
+        assert!(r.outer_in_corridor(&pose, &[Point::new(20.0, 10.0)]));
+        assert!(!r.outer_in_corridor(&pose, &[Point::new(10.0, 20.0)]));
+        assert!(!r.outer_in_corridor(&pose, &[Point::new(25.0, 10.0)]));
     }
 
     #[test]

@@ -2,13 +2,21 @@
 //! checks every planned pose against the remembered points.
 
 use alloc::vec::Vec;
+use core::f64::consts::PI;
+
+/// Spacing of the headings the open side is looked for at (10°).
+const OPEN_SIDE_STEP: f64 = PI / 18.0;
+
+/// The first heading off the current one the open side is looked for at
+/// (20°): nearer headings are the way ahead, not the side.
+pub(super) const OPEN_SIDE_FIRST: f64 = 2.0 * OPEN_SIDE_STEP;
 
 use crate::action::{Mode, Perception};
 use crate::antenna::AntennaReading;
 use crate::drive::Motion;
 use crate::geom::{Point, Pose, distance, vector_heading, wrap_angle};
 
-use super::{FRONT_LEFT, FRONT_RIGHT, GUARD_MARGIN, INNER, LEAVE_CONE, OUTER, PolylineBug};
+use super::{FRONT_LEFT, FRONT_RIGHT, GUARD_MARGIN, LEAVE_CONE, PolylineBug};
 
 /// What one cycle's perception says, computed once.
 #[derive(Debug, Clone, Copy)]
@@ -20,6 +28,15 @@ pub(super) struct View {
     pub(super) goal_error: f64,
     /// Free distance F along the heading (boundary following).
     pub(super) free: f64,
+    /// How far ahead along the heading the last place to turn lies before
+    /// Dscs meets the body's corridor ([`Reach::go_distance`]).
+    pub(super) go_ahead: f64,
+    /// The body's corridor along some heading 20°–90° toward the
+    /// obstacle's side is free for the Dscb diameter (boundary following
+    /// only): the boundary turns away there, e.g. the mouth of a doorway.
+    pub(super) side_open: bool,
+    /// The body's corridor ahead is free for the Dscb diameter.
+    pub(super) ahead_open: bool,
     /// The way toward T, when T lies within `LEAVE_CONE` of the heading.
     pub(super) toward: Option<Toward>,
     /// Dscs touches (or will within the contact slack).
@@ -70,6 +87,23 @@ impl PolylineBug {
         })
     }
 
+    /// Whether the car could turn on the spot at `at`: no remembered point
+    /// within the reach's turn radius.
+    pub(super) fn turnable_at(&self, at: Point) -> bool {
+        let rr = self.reach.turn_radius;
+        self.nearby.points().all(|q| distance(q, at) >= rr)
+    }
+
+    /// Whether the guard lets the car turn on the spot by `angle`, in
+    /// steps of at most the turn per cycle.
+    pub(super) fn can_rotate(&self, pose: &Pose, angle: f64) -> bool {
+        let n = libm::ceil(libm::fabs(angle) / self.max_turn).max(0.0) as u32;
+        (1..=n).all(|k| {
+            let a = angle * f64::from(k) / f64::from(n);
+            self.clear_at(&Pose::new(pose.x, pose.y, pose.theta + a))
+        })
+    }
+
     pub(super) fn turn(&self, pose: &Pose, angle: f64, mode: Mode) -> Option<(Motion, Mode)> {
         let next = Pose::new(pose.x, pose.y, pose.theta + angle);
         self.clear_at(&next).then_some((Motion::Turn { angle }, mode))
@@ -82,15 +116,23 @@ impl PolylineBug {
 
     pub(super) fn view(&self, p: &Perception<'_>, readings: &[AntennaReading]) -> View {
         let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
-        let free = self.reach.free_distance(&p.pose, points);
+        let free = self.reach.corridor_free_distance(&p.pose, points);
         let reading = |i: usize| readings.get(i).copied().unwrap_or(AntennaReading::CLEAR);
         let half = |r: AntennaReading| (r.nearest_distance, r.count);
         let to_goal = p.goal - p.pose.position();
         let goal_error = wrap_angle(vector_heading(to_goal) - p.pose.theta);
+        let mut known: Vec<Point> = points.to_vec();
+        known.extend(self.nearby.points());
+        let go_ahead = self.reach.go_distance(&p.pose, &known);
+        let open =
+            |theta: f64| self.reach.pass_distance(&Pose::new(p.pose.x, p.pose.y, theta), &known) >= self.open_side;
+        let ahead_open = open(p.pose.theta);
+        let side_open = self.circuit.is_some_and(|c| {
+            let sign = c.approach_side().sign();
+            (2..=9).any(|k| open(p.pose.theta + sign * f64::from(k) * OPEN_SIDE_STEP))
+        });
         let toward = (libm::fabs(goal_error) <= LEAVE_CONE).then(|| {
             let aim = Pose::new(p.pose.x, p.pose.y, vector_heading(to_goal));
-            let mut known: Vec<Point> = points.to_vec();
-            known.extend(self.nearby.points());
             Toward {
                 pass: self.reach.pass_distance(&aim, &known),
                 go: self.reach.go_distance(&aim, &known),
@@ -113,9 +155,12 @@ impl PolylineBug {
             d_goal: distance(p.pose.position(), p.goal),
             goal_error,
             free,
+            go_ahead,
+            side_open,
+            ahead_open,
             toward,
-            contact: reading(INNER).hit || free <= self.contact_slack(),
-            outer_hit: reading(OUTER).hit,
+            contact: free <= self.contact_slack(),
+            outer_hit: self.reach.outer_in_corridor(&p.pose, points),
             left: half(reading(FRONT_LEFT)),
             right: half(reading(FRONT_RIGHT)),
             open,
