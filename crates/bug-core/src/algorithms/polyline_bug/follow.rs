@@ -12,7 +12,7 @@ use crate::drive::Motion;
 use crate::geom::Side;
 
 use super::view::OPEN_SIDE_FIRST;
-use super::{DRIVE_TOLERANCE, PolylineBug, RETRACE_TURN, State, Step, Toward, View};
+use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, Toward, View};
 
 impl PolylineBug {
     /// The leave check and lap bookkeeping of the boundary following,
@@ -194,7 +194,11 @@ impl PolylineBug {
         if self.turnable_at(next) || v.go_ahead > d {
             return Some(d);
         }
-        (v.go_ahead > self.contact_slack()).then_some(v.go_ahead)
+        // go is ill-conditioned (a square root near zero at the edge of a
+        // turning circle): walk it rounded down to `GO_QUANTUM`, so the last
+        // bits of the scan (a HIL client's ranges) do not change the step.
+        let go = libm::floor(v.go_ahead / GO_QUANTUM) * GO_QUANTUM;
+        (go > self.contact_slack()).then_some(go)
     }
 
     pub(super) fn approach_turn(&mut self, v: &View, c: Circuit, turned: f64, into_gap: bool) -> Step {

@@ -218,6 +218,9 @@ pub(crate) const ROTATE_MARGIN: f64 = 1.0;
 /// Motions of the boundary following a wedged car can retrace.
 pub(crate) const RETRACE_MOTIONS: usize = 256;
 
+/// Grid a straight step that ends at go is rounded down to (1/1024).
+pub(crate) const GO_QUANTUM: f64 = 1.0 / 1024.0;
+
 /// Heading an avoid-turn after a retrace must turn before it may end (30°),
 /// so the car does not drive straight back into the wedge.
 pub(crate) const RETRACE_TURN: f64 = PI / 6.0;
