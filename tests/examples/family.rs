@@ -46,7 +46,9 @@ fn main() -> ExitCode {
     let mut tally: BTreeMap<String, usize> = BTreeMap::new();
     for &seed in &seeds {
         let scenario = fam.scenario(seed, kind);
-        let verdict = reach_scenario(&scenario).map_or(Reachable::Unsure, |r| r.verdict);
+        let reach = reach_scenario(&scenario).ok();
+        let verdict = reach.as_ref().map_or(Reachable::Unsure, |r| r.verdict);
+        let shortest = reach.and_then(|r| r.shortest).unwrap_or(f64::NAN);
         if let Some(dir) = args.get(3) {
             dump(&scenario, fam, seed, Path::new(dir));
         }
@@ -59,10 +61,11 @@ fn main() -> ExitCode {
         };
         let outcome = report.outcome.name();
         let line = format!(
-            "seed {seed:3}  reach {:6}  {outcome:12} steps {:7}  path {:8.1}  H {}",
+            "seed {seed:3}  reach {:6}  {outcome:12} steps {:7}  path {:8.1}  ratio {:5.2}  H {}",
             verdict.name(),
             report.steps,
             report.path_length,
+            report.path_length / shortest,
             report.hits.len()
         );
         // A closed pipe (`| head`) ends the listing quietly.
