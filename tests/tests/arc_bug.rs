@@ -209,13 +209,12 @@ fn crossing_y(trace: &Trace, x: f64) -> Option<f64> {
 const SLIT: core::ops::Range<f64> = 128.0..162.0;
 
 #[test]
-fn narrow_slit_is_threaded_where_polyline_bug_gives_up() {
+fn narrow_slit_is_threaded_by_both_patent_algorithms() {
     // The wall spans the whole height, so the slit is the only way. Drecb
     // (38) touches both of its edges; the tentacles' body prediction shows
-    // that the 25-wide planning body passes. Polyline Bug keeps 48 clear
-    // (Dscs radius 24 on both sides), cannot enter the slit, goes round the
-    // start's side back to its hit point and ends `unreachable`: no path
-    // length to compare, arc Bug's is the only one.
+    // that the 25-wide planning body passes. Polyline Bug, which counts only
+    // the body's corridor (24 + 2 × 2) while following since issue 12,
+    // threads it too.
     for step in [1.0, PATENT_STEP] {
         let r = run_map("narrow_slit", step);
         assert_sound("narrow_slit", &r);
@@ -228,8 +227,10 @@ fn narrow_slit_is_threaded_where_polyline_bug_gives_up() {
         let bound = 1.02 * 2.0 * (140.0f64.powi(2) + 25.0f64.powi(2)).sqrt();
         assert!(r.report.path_length < bound, "{}", r.report.path_length);
         let p = run(standard_scenario("narrow_slit", AlgorithmKind::PolylineBug, step));
-        assert_eq!(p.report.outcome, Outcome::Unreachable);
-        assert!(crossing_y(&p.trace, 198.0).is_none(), "polyline Bug got through");
+        assert_no_overlap(&p.scenario.map, &p.trace, &p.scenario.params);
+        assert_eq!(p.report.outcome, Outcome::Goal);
+        let y = crossing_y(&p.trace, 198.0).expect("polyline Bug crosses the wall's middle");
+        assert!(SLIT.contains(&y), "polyline Bug crosses at y = {y}");
     }
 }
 
