@@ -86,7 +86,12 @@ async function runAndWatch(page, shot) {
   if (!full) {
     const s = await state(page);
     assert.ok(s.steps > 0, `the run advanced: ${JSON.stringify(s)}`);
-    assert.ok(run.t.length > 3, 'the view animated');
+    // Animated = the view was painted at two or more different step counts on
+    // the way. A fast run may reach the goal within a handful of frames, so the
+    // frame count alone says nothing; a run still going must show three.
+    const painted = new Set(run.steps.filter((n) => n > 0)).size;
+    const least = s.outcome === null ? 3 : 2;
+    assert.ok(painted >= least, `the view animated: painted at ${painted} step counts (${run.steps.join(', ')}), want ${least}`);
   }
   return run;
 }
@@ -137,7 +142,8 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
       const run = await runAndWatch(page, `02-default-${algo}`);
       const s = await state(page);
       measurements.runs[algo] = summarise(run);
-      if (!full) return;
+      // On the smoke suite a run that ended on its own must agree with bugsim run too.
+      if (!full && s.outcome === null) return;
       assert.equal(s.outcome, reference.outcome, 'outcome in the browser = bugsim run');
       assert.equal(s.steps, reference.steps, 'steps in the browser = bugsim run');
       assert.equal(s.path_length, reference.path_length, 'path length in the browser = bugsim run');
