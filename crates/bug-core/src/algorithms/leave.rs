@@ -14,10 +14,22 @@
 //!   way to T is in sight and free;
 //! - [`ClosestPoint`] (Bug1): after a full lap, leave at the point of the
 //!   circuit closest to T;
-//! - [`VisOrDist`]: the patent algorithms' rule, VisBug or DistBug, with
-//!   the L(n−1) clause "d(X, T) below d(L(n−1), T) − margin" applied as
-//!   [`Progress`] says. Polyline Bug and arc Bug apply that clause
-//!   differently today; [`Progress`] keeps both, bit for bit.
+//! - [`VisOrDist`]: the patent algorithms' rule, VisBug or DistBug, at a
+//!   point X with d(X, T) ≤ d(L(n−1), T) − margin.
+//!
+//! # One reading of the L(n−1) clause
+//! The patent names L(n−1), the previous leave point, in both algorithms
+//! (\[0121\], \[0126\]) but prints the leave condition only in its figures,
+//! so where the clause applies is ours to read. Both patent algorithms
+//! require it of every leave, VisBug or DistBug: each leave point is then
+//! a margin closer to T than the one before, so there are at most
+//! d(S, T) / margin + 1 of them and hit and leave points cannot cycle,
+//! whatever the sensing. Exempting VisBug leaves (arc Bug's former
+//! reading) assumes that a way seen free to T is driven to T without
+//! another hit; on a sampled map it is not always (the antennae read what
+//! the free-length test missed), and polyline Bug with that exemption hit
+//! and left 99 441 times in one doorway run (seed 79 of the doorway
+//! family) until its step limit.
 
 use crate::geom::{Point, distance};
 
@@ -137,39 +149,20 @@ impl ClosestPoint {
     }
 }
 
-/// How [`VisOrDist`] applies the L(n−1) clause d(X, T) vs d(L(n−1), T) −
-/// margin. The two patent algorithms differ here; making them agree is a
-/// behaviour change of its own.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Progress {
-    /// d(X, T) ≤ d(L(n−1), T) − margin, required of both branches
-    /// (polyline Bug): every leave point is a margin closer than the last.
-    Both,
-    /// d(X, T) < d(L(n−1), T) − margin, required of the DistBug branch
-    /// only (arc Bug): a VisBug leave needs no progress.
-    DistBugStrict,
-}
-
-/// The patent algorithms' leave rule: [`VisBug`] or [`DistBug`], with the
-/// L(n−1) clause as [`Progress`] says (its margin is the DistBug margin).
+/// The patent algorithms' leave rule: [`VisBug`] or [`DistBug`], at a point
+/// a margin closer to T than the last leave point L(n−1) (the DistBug
+/// margin; module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VisOrDist {
     /// The DistBug branch.
     pub dist: DistBug,
-    /// Where the L(n−1) clause applies.
-    pub progress: Progress,
 }
 
 impl VisOrDist {
     /// Whether the rule holds at `v`.
     pub fn holds(&self, v: &LeaveView) -> bool {
-        let vis = VisBug.holds(v);
-        let dist = self.dist.holds(v);
-        let bound = v.last_leave_distance - self.dist.margin;
-        match self.progress {
-            Progress::Both => (vis || dist) && v.goal_distance <= bound,
-            Progress::DistBugStrict => vis || (dist && v.goal_distance < bound),
-        }
+        let progress = v.goal_distance <= v.last_leave_distance - self.dist.margin;
+        (VisBug.holds(v) || self.dist.holds(v)) && progress
     }
 }
 
@@ -251,30 +244,29 @@ mod tests {
     }
 
     #[test]
-    fn the_l_clause_both_inclusive_or_distbug_only_strict() {
-        let dist = DistBug {
-            margin: 1.0,
-            min_reach: 0.0,
-        };
-        let both = VisOrDist {
-            dist,
-            progress: Progress::Both,
-        };
-        let strict = VisOrDist {
-            dist,
-            progress: Progress::DistBugStrict,
+    fn the_l_clause_binds_every_leave() {
+        let rule = VisOrDist {
+            dist: DistBug {
+                margin: 1.0,
+                min_reach: 0.0,
+            },
         };
         let with_last = |v: LeaveView, last: f64| LeaveView {
             last_leave_distance: last,
             ..v
         };
-        // DistBug holds at 130 with F = 31; L(n−1) at 131: 130 = 131 − 1.
-        let v = with_last(at(130.0, 0.0, 31.0), 131.0);
-        assert!(both.holds(&v), "≤ holds at equality");
-        assert!(!strict.holds(&v), "< fails at equality");
-        // VisBug at the same X, last leave nearer than X.
-        let seen = with_last(at(130.0, 130.0, 0.0), 100.0);
-        assert!(!both.holds(&seen), "both branches need progress");
-        assert!(strict.holds(&seen), "VisBug needs none");
+        // DistBug holds at 130 with F = 31 (130 − 31 = 99 ≤ d(H, T) − 1).
+        let dist = at(130.0, 0.0, 31.0);
+        assert!(rule.holds(&with_last(dist, f64::INFINITY)), "no leave point yet");
+        assert!(rule.holds(&with_last(dist, 131.0)), "130 = 131 − 1 is progress enough");
+        assert!(!rule.holds(&with_last(dist, 130.5)), "130 > 130.5 − 1");
+        // VisBug at the same X: the same clause.
+        let vis = at(130.0, 130.0, 0.0);
+        assert!(rule.holds(&with_last(vis, 131.0)));
+        assert!(!rule.holds(&with_last(vis, 100.0)), "L(n−1) nearer to T than X");
+        assert!(
+            !rule.holds(&with_last(at(130.0, 129.0, 0.0), 131.0)),
+            "T not quite in sight"
+        );
     }
 }

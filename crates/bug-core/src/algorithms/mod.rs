@@ -30,7 +30,7 @@ pub mod polyline_bug;
 pub mod transition;
 
 pub use circuit::Circuit;
-pub use leave::{ClosestPoint, DistBug, LeaveView, MLine, Progress, VisBug, VisOrDist};
+pub use leave::{ClosestPoint, DistBug, LeaveView, MLine, VisBug, VisOrDist};
 pub use memory::PointMemory;
 pub use transition::Transition;
 

@@ -65,9 +65,12 @@
 //!   the whole way to T is in sight and free; or
 //! - **DistBug** (Kamon & Rivlin, IEEE Trans. Robotics and Automation
 //!   13(6), 1997): with f = F − `turn_room` − δ (δ = 2·step + 1) the length
-//!   driven before a new hit can trigger, f > 0, |P| − f ≤ d(H, T) −
-//!   `leave_margin` and d(X, T) < d(L′, T) − `leave_margin`: the next hit
-//!   point is closer to T than H, and leave points get closer to T.
+//!   driven before a new hit can trigger, f > 0 and |P| − f ≤ d(H, T) −
+//!   `leave_margin`: the next hit point is closer to T than H;
+//!
+//! and in both cases d(X, T) ≤ d(L′, T) − `leave_margin` (L′ the last leave
+//! point): leave points get closer to T, the one reading of the L(n−1)
+//! clause both patent algorithms share (`algorithms::leave`).
 //!
 //! # Termination
 //! Goal within tolerance (the simulation); `unreachable` when, with no
@@ -125,7 +128,7 @@ mod viewpoints;
 use alloc::vec::Vec;
 
 use crate::action::{Algorithm, Decision, Mode, Needs, Outcome, Perception};
-use crate::algorithms::{Circuit, DistBug, PointMemory, Progress, Transition, VisOrDist};
+use crate::algorithms::{Circuit, DistBug, PointMemory, Transition, VisOrDist};
 use crate::antenna::{Antenna, AntennaShape};
 use crate::drive::Motion;
 use crate::geom::{Point, Pose, Side};
@@ -225,7 +228,7 @@ pub struct ArcBug {
     /// Poses the sensor has looked from, a few units apart, kept while
     /// near the car ([`ArcBug::seen`]).
     viewpoints: Vec<Viewpoint>,
-    /// The leave rule: VisBug, or DistBug closer than the last leave point.
+    /// The leave rule: VisBug or DistBug, closer than the last leave point.
     leave: VisOrDist,
     /// Whether the last leg of a multi-point turn was a reversing one (the
     /// next is then a forward one).
@@ -275,7 +278,6 @@ impl ArcBug {
                     margin: params.leave_margin,
                     min_reach: 0.0,
                 },
-                progress: Progress::DistBugStrict,
             },
             reversed: false,
             backed: 0.0,

@@ -53,7 +53,8 @@
 //! and in both cases d(X, T) ≤ d(L(n−1), T) − `leave_margin`. Every leave
 //! point is then a margin closer to T than the one before, so there are
 //! at most d(S, T) / `leave_margin` of them and hit and leave points cannot
-//! cycle. H itself never qualifies: go = 0 there.
+//! cycle (the reading both patent algorithms share: `algorithms::leave`).
+//! H itself never qualifies: go = 0 there.
 //!
 //! # Lap closure and `unreachable`
 //! The car records its path from H. When it comes back within
@@ -160,7 +161,7 @@ use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use crate::action::{Algorithm, Decision, Mode, Needs, Outcome, Perception};
-use crate::algorithms::{Circuit, DistBug, PointMemory, Progress, Transition, VisOrDist};
+use crate::algorithms::{Circuit, DistBug, PointMemory, Transition, VisOrDist};
 use crate::antenna::{Antenna, AntennaShape, detect};
 use crate::collision::Body;
 use crate::drive::Motion;
@@ -364,7 +365,6 @@ impl PolylineBug {
                     margin: params.leave_margin,
                     min_reach: contact_slack(params.step),
                 },
-                progress: Progress::Both,
             },
         }
     }
