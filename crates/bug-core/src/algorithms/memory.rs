@@ -104,6 +104,18 @@ impl PointMemory {
         self.cells.values().copied()
     }
 
+    /// The kept points within `radius` of `centre`, found from the cells of
+    /// the square round it (not a pass over every point).
+    pub fn near(&self, centre: Point, radius: f64) -> impl Iterator<Item = Point> + '_ {
+        let (lo, hi) = (
+            self.key(Point::new(centre.x - radius, centre.y - radius)),
+            self.key(Point::new(centre.x + radius, centre.y + radius)),
+        );
+        (lo.0..=hi.0)
+            .flat_map(move |x| self.cells.range((x, lo.1)..=(x, hi.1)).map(|(_, &q)| q))
+            .filter(move |&q| distance(q, centre) <= radius)
+    }
+
     /// The number of kept points.
     pub fn len(&self) -> usize {
         self.cells.len()

@@ -207,6 +207,12 @@ pub(crate) const LAP_SPACING: f64 = 1.0;
 /// Side of the squares in which one remembered point stands for all the
 /// sensed points (a fraction of `GUARD_MARGIN`).
 pub(crate) const MEMORY_CELL: f64 = 0.25;
+/// How many times the memory radius the guard's memory reaches: a car that
+/// follows a boundary back and forth can return within a turn of a point
+/// it drove more than the memory radius away from, which the sensor (180°
+/// ahead) does not see again (slit family, seed 4: a turn on the spot
+/// swung a corner into a jamb forgotten seven steps before).
+pub(crate) const GUARD_MEMORY_FACTOR: f64 = 2.0;
 
 /// Clearance each side of the body in the corridor a straight run needs.
 pub(crate) const PASS_MARGIN: f64 = 2.0;
@@ -281,6 +287,10 @@ pub struct PolylineBug {
     /// Sensed points near the car, one per `MEMORY_CELL` square: what
     /// the guard and the sliver of the way to T beside the car need.
     nearby: PointMemory,
+    /// The same points kept `GUARD_MEMORY_FACTOR` times as far, for the
+    /// guard alone: the car may come back beside or behind a point that
+    /// `nearby` has forgotten and the sensor cannot see again.
+    guarded: PointMemory,
     body: Body,
     step: f64,
     max_turn: f64,
@@ -349,6 +359,7 @@ impl PolylineBug {
             last_leave_distance: f64::INFINITY,
             lap: Vec::new(),
             nearby: PointMemory::new(MEMORY_CELL),
+            guarded: PointMemory::new(MEMORY_CELL),
             body: params.body(),
             step: params.step,
             max_turn: params.turn_per_step(),

@@ -16,7 +16,7 @@ use crate::antenna::AntennaReading;
 use crate::drive::Motion;
 use crate::geom::{Point, Pose, distance, vector_heading, wrap_angle};
 
-use super::{FRONT_LEFT, FRONT_RIGHT, GUARD_MARGIN, LEAVE_CONE, PolylineBug};
+use super::{FRONT_LEFT, FRONT_RIGHT, GUARD_MARGIN, GUARD_MEMORY_FACTOR, LEAVE_CONE, PolylineBug};
 
 /// What one cycle's perception says, computed once.
 #[derive(Debug, Clone, Copy)]
@@ -72,16 +72,18 @@ impl PolylineBug {
         let reach = self.memory_radius();
         let here = pose.position();
         self.nearby.remember(here, reach, points);
+        self.guarded.remember(here, GUARD_MEMORY_FACTOR * reach, points);
     }
 
     /// Whether the body at `pose`, grown by `GUARD_MARGIN`, keeps clear of
-    /// every remembered point.
+    /// every point the guard's memory holds.
     pub(super) fn clear_at(&self, pose: &Pose) -> bool {
         let (hl, hw) = (
             self.body.length / 2.0 + GUARD_MARGIN,
             self.body.width / 2.0 + GUARD_MARGIN,
         );
-        self.nearby.points().all(|q| {
+        let reach = libm::sqrt(hl * hl + hw * hw);
+        self.guarded.near(pose.position(), reach).all(|q| {
             let l = pose.to_local(q);
             libm::fabs(l.x) >= hl || libm::fabs(l.y) >= hw
         })
