@@ -65,6 +65,7 @@ pub mod collision;
 pub mod drawbot;
 pub mod drive;
 pub mod geom;
+pub mod grid_bug2;
 #[cfg(feature = "std")]
 pub mod io;
 pub mod map;
