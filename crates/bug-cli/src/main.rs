@@ -8,6 +8,7 @@ mod batch;
 mod bench;
 mod common;
 mod demo;
+mod grid_bug2;
 mod hil;
 mod mapcmd;
 mod picture;
@@ -47,6 +48,8 @@ enum Command {
     Hil(hil::HilArgs),
     /// Play a CARMEN or JSON/CSV scan log into a `bugsim hil` server.
     HilReplay(hil::replay::ReplayArgs),
+    /// The Robotics Toolbox's grid Bug2: a point robot cell to cell on a map.
+    GridBug2(grid_bug2::GridBug2Args),
     /// Map tools: convert between formats, print information.
     #[command(subcommand)]
     Map(mapcmd::MapCommand),
@@ -101,6 +104,7 @@ fn main() -> ExitCode {
         Command::Bench(args) => bench::execute(args),
         Command::Hil(args) => hil::execute(args),
         Command::HilReplay(args) => hil::replay::execute(args),
+        Command::GridBug2(args) => grid_bug2::execute(args),
         Command::Map(cmd) => mapcmd::execute(cmd),
     };
     match result {
