@@ -10,6 +10,7 @@ mod batch;
 mod batch_movingai;
 mod batch_reach;
 mod demo_bench;
+mod grid_bug2;
 mod hil;
 mod map_cmd;
 mod online;
