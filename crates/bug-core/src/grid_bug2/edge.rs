@@ -33,9 +33,9 @@ pub struct BoundaryTrace {
 impl BoundaryTrace {
     /// A trace starting at the free cell `start` (the list's first element,
     /// which the caller already stands on). Its first outside neighbour is
-    /// the first in [`DIRECTIONS`] order that is an obstacle or off the
-    /// map; a cell with none has no edge, which the toolbox reports as an
-    /// error too.
+    /// the first, in the order W, SW, S, SE, E, NE, N, NW, that is an
+    /// obstacle or off the map; a cell with none has no edge, which the
+    /// toolbox reports as an error too.
     pub fn new(grid: &ToolboxGrid<'_>, start: Cell) -> Result<Self, GridBug2Error> {
         let outside = DIRECTIONS
             .iter()
