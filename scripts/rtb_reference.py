@@ -16,7 +16,10 @@ Run from anywhere: `python3 scripts/rtb_reference.py`. It
    output) in this same run, and prints both and their ratio.
 
 `--no-csv` leaves the committed CSV alone (timing only); `--bugsim PATH`
-times a binary built already instead of `cargo run --release`.
+times a binary built already instead of `cargo run --release`; `--random N`
+also runs both sides on N random pairs of free cells of the house (seeded by
+`--seed`) and counts the paths that differ (a trap counts as the same when
+both sides report it).
 """
 
 from __future__ import annotations
@@ -115,16 +118,48 @@ def write_csv(cells, hits, command: str) -> None:
             f.write(f"{x},{y}\n")
 
 
-def run_bugsim(runs: int, binary: str | None) -> dict:
-    """`bugsim grid-bug2` on the same problem: the given binary, or built in release mode."""
+def run_bugsim(runs: int, binary: str | None, start=START, goal=GOAL) -> dict | None:
+    """`bugsim grid-bug2` on a problem: the given binary, or built in release mode.
+
+    None when bugsim reports the robot trapped (its one-line error, exit 2)."""
     launcher = [binary] if binary else ["cargo", "run", "--release", "--quiet", "-p", "bug-cli", "--"]
     cmd = [
         *launcher, "grid-bug2", "--map", str(MAP),
-        "--start", f"{START[0]},{START[1]}", "--goal", f"{GOAL[0]},{GOAL[1]}",
+        "--start", f"{start[0]},{start[1]}", "--goal", f"{goal[0]},{goal[1]}",
         "--frame", "toolbox", "--json", "--repeat", str(runs),
     ]  # fmt: skip
-    out = subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, text=True)
+    out = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    if out.returncode == 2 and "trapped" in out.stderr:
+        return None
+    if out.returncode != 0:
+        sys.exit(f"bugsim failed: {out.stderr.strip()}")
     return json.loads(out.stdout)
+
+
+def compare_random(grid, count: int, seed: int, binary: str | None) -> int:
+    """Both sides on `count` random pairs of free cells; returns how many differ."""
+    import random
+
+    from roboticstoolbox import Bug2
+    from roboticstoolbox.mobile.PlannerBase import NoPathError
+
+    free = [(x, y) for y in range(grid.shape[0]) for x in range(grid.shape[1]) if not grid[y, x]]
+    rng = random.Random(seed)
+    differ = trapped = 0
+    for _ in range(count):
+        start, goal = rng.choice(free), rng.choice(free)
+        try:
+            theirs = [[int(round(x)), int(round(y))] for x, y in Bug2(occgrid=grid).run(start, goal)]
+        except NoPathError:
+            theirs = None
+        report = run_bugsim(1, binary, start, goal)
+        ours = None if report is None else report["cells"]
+        trapped += theirs is None
+        if ours != theirs:
+            differ += 1
+            print(f"  differ: {start} -> {goal}")
+    print(f"random pairs (seed {seed}): {count - differ} of {count} the same ({trapped} trapped on both)")
+    return differ
 
 
 def peer(args: argparse.Namespace) -> None:
@@ -147,7 +182,8 @@ def peer(args: argparse.Namespace) -> None:
     print(f"toolbox Bug2.run   median of {args.runs}: {toolbox_s * 1e3:10.3f} ms")
     print(f"bugsim grid-bug2   median of {args.runs}: {bugsim_s * 1e3:10.3f} ms")
     print(f"ratio toolbox / bugsim: {toolbox_s / bugsim_s:.0f}x")
-    if not same:
+    differ = compare_random(grid, args.random, args.seed, args.bugsim) if args.random else 0
+    if not same or differ:
         sys.exit(1)
 
 
@@ -155,6 +191,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=7, help="timed runs of each side (median; at least 5)")
     parser.add_argument("--bugsim", help="a built bugsim binary to time (default: cargo run --release)")
+    parser.add_argument("--random", type=int, default=0, help="also compare this many random pairs of free cells")
+    parser.add_argument("--seed", type=int, default=1, help="seed of the random pairs")
     parser.add_argument("--no-csv", action="store_true", help="do not rewrite the reference CSV")
     args = parser.parse_args()
     if args.runs < 5:
