@@ -30,6 +30,7 @@
 //! - [`mapping`] — scans taken at known poses fused into an occupancy grid.
 //! - [`online`] — online sensing: the car plans on the map its own scans build.
 //! - [`reach`] — can this body reach T at all, and its shortest path (EDT + A*).
+//! - [`grid_bug2`] — the Robotics Toolbox's grid Bug2, a point robot cell to cell.
 //! - [`io`] (feature `std`) — map files: pictures, Moving AI, ROS, scan logs.
 //! - [`prelude`] — the types most users need, in one `use`.
 //!
