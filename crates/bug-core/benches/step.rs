@@ -45,7 +45,13 @@ fn bench(c: &mut Criterion) {
         let mut probe = sim.clone();
         for _ in 0..RUN {
             probe.step();
-            assert_eq!(probe.mode(), mode, "{}: a timed run must stay in {}", kind.name(), mode.name());
+            assert_eq!(
+                probe.mode(),
+                mode,
+                "{}: a timed run must stay in {}",
+                kind.name(),
+                mode.name()
+            );
         }
         let label = format!("{}_{}", kind.name(), mode.name());
         group.bench_function(label, |b| {

@@ -12,7 +12,7 @@ use crate::drive::Motion;
 use crate::geom::Side;
 
 use super::view::OPEN_SIDE_FIRST;
-use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, Toward, View};
+use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, View};
 
 impl PolylineBug {
     /// The leave check and lap bookkeeping of the boundary following,
@@ -66,12 +66,15 @@ impl PolylineBug {
         if libm::fabs(v.goal_error) > DRIVE_TOLERANCE {
             return Transition::Enter(State::Align);
         }
-        let Toward { pass, go } = v.toward.unwrap_or(Toward { pass: 0.0, go: 0.0 });
-        if v.d_goal <= pass
+        // Out of the cone the way toward T is not measured: pass = go = 0.
+        let ahead = v.toward_in_view();
+        if ahead
+            && v.d_goal <= v.pass(self)
             && let Some(act) = self.straight(&v.pose, v.d_goal.min(self.step), Mode::GoToGoal)
         {
             return Transition::Act(act, State::GoToGoal);
         }
+        let go = if ahead { v.go(self) } else { 0.0 };
         if go > self.contact_slack()
             && let Some(act) = self.straight(&v.pose, go.min(self.step), Mode::GoToGoal)
         {
@@ -93,7 +96,8 @@ impl PolylineBug {
             // away from the side the scan finds more closed in, then right.
             l.1 > r.1
         } else {
-            v.open.0 <= v.open.1
+            let open = v.open();
+            open.0 <= open.1
         };
         let obstacle = if obstacle_left { Side::Left } else { Side::Right };
         self.circuit = Some(Circuit::new(v.pose.position(), v.goal, obstacle));
@@ -104,11 +108,14 @@ impl PolylineBug {
 
     pub(super) fn avoid_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
         let full = 2.0 * PI;
-        let can_walk = self
-            .walk_length(v, self.straight_distance)
-            .and_then(|d| self.straight(&v.pose, d, Mode::Straight))
-            .is_some();
-        if turned >= 0.0 && can_walk && (!v.outer_hit || turned >= full) {
+        // The cheap tests first: all three are pure, so their order
+        // changes no answer.
+        let can_walk = || {
+            self.walk_length(v, self.straight_distance)
+                .and_then(|d| self.straight(&v.pose, d, Mode::Straight))
+                .is_some()
+        };
+        if turned >= 0.0 && (turned >= full || !v.outer_hit(self)) && can_walk() {
             return Transition::Enter(State::Straight { walked: 0.0 });
         }
         if turned >= 2.0 * full {
@@ -133,10 +140,10 @@ impl PolylineBug {
         let left = self.straight_distance - walked;
         // The boundary opens on the obstacle's side (a doorway's mouth, a
         // corner): approach-turn now, not after the rest of the segment.
-        if left <= 1e-12 || (v.side_open && walked > 0.0) {
+        if left <= 1e-12 || (walked > 0.0 && v.side_open(self)) {
             return Transition::Enter(State::ApproachTurn {
                 turned: 0.0,
-                into_gap: v.side_open,
+                into_gap: v.side_open(self),
             });
         }
         let Some(d) = self.walk_length(v, left) else {
@@ -191,13 +198,13 @@ impl PolylineBug {
         }
         let d = self.step.min(left).min(v.free);
         let next = v.pose.position() + v.pose.forward() * d;
-        if self.turnable_at(next) || v.go_ahead > d {
+        if self.turnable_at(next) || v.go_ahead(self) > d {
             return Some(d);
         }
         // go is ill-conditioned (a square root near zero at the edge of a
         // turning circle): walk it rounded down to `GO_QUANTUM`, so the last
         // bits of the scan (a HIL client's ranges) do not change the step.
-        let go = libm::floor(v.go_ahead / GO_QUANTUM) * GO_QUANTUM;
+        let go = libm::floor(v.go_ahead(self) / GO_QUANTUM) * GO_QUANTUM;
         (go > self.contact_slack()).then_some(go)
     }
 
@@ -206,7 +213,7 @@ impl PolylineBug {
             return Transition::Enter(State::AvoidTurn { turned: 0.0 });
         }
         let remaining = self.approach_angle - turned;
-        if remaining <= 1e-12 || (into_gap && turned >= OPEN_SIDE_FIRST && v.ahead_open) {
+        if remaining <= 1e-12 || (into_gap && turned >= OPEN_SIDE_FIRST && v.ahead_open(self)) {
             return Transition::Enter(State::Straight { walked: 0.0 });
         }
         let sign = c.approach_side().sign();
@@ -228,23 +235,22 @@ impl PolylineBug {
     /// corridor for VisBug and go for DistBug; never while T lies outside
     /// `LEAVE_CONE` of the heading.
     pub(super) fn leave_holds(&self, v: &View, c: &Circuit) -> bool {
-        let Some(Toward { pass, go }) = v.toward else {
-            return false;
-        };
-        // Leaving means an align-turn first: not where the car cannot turn
-        // (between the jambs of a doorway).
-        if !self.can_rotate(&v.pose, v.goal_error) {
+        if !v.toward_in_view() {
             return false;
         }
-        self.leave.holds(&LeaveView {
+        let rule = self.leave.holds(&LeaveView {
             position: v.pose.position(),
             goal: v.goal,
             goal_distance: v.d_goal,
             path: v.d_goal,
-            sight: pass,
-            reach: go,
+            sight: v.pass(self),
+            reach: v.go(self),
             hit_distance: c.hit_distance,
             last_leave_distance: self.last_leave_distance,
-        })
+        });
+        // Leaving means an align-turn first: not where the car cannot turn
+        // (between the jambs of a doorway). Asked last: the guard's check of
+        // every intermediate heading is the dearest test, and both are pure.
+        rule && self.can_rotate(&v.pose, v.goal_error)
     }
 }

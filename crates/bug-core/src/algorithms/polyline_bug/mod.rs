@@ -175,7 +175,7 @@ mod tests;
 mod view;
 
 pub use reach::Reach;
-use view::{Toward, View};
+use view::View;
 
 /// Index of Dscs, the inner half-disc antenna.
 pub const INNER: usize = 0;
@@ -280,6 +280,9 @@ pub struct PolylineBug {
     /// Sensed points near the car, one per `MEMORY_CELL` square: what
     /// the guard and the sliver of the way to T beside the car need.
     nearby: PointMemory,
+    /// This cycle's points of `nearby`, listed once for the many passes
+    /// over them.
+    near: Vec<Point>,
     body: Body,
     step: f64,
     max_turn: f64,
@@ -348,6 +351,7 @@ impl PolylineBug {
             last_leave_distance: f64::INFINITY,
             lap: Vec::new(),
             nearby: PointMemory::new(MEMORY_CELL),
+            near: Vec::new(),
             body: params.body(),
             step: params.step,
             max_turn: params.turn_per_step(),
@@ -438,7 +442,7 @@ impl Algorithm for PolylineBug {
             own = detect(&p.pose, points, &self.antennae, &self.body);
             &own
         };
-        let view = self.view(p, readings);
+        let view = View::new(self, p, readings);
         let mut events = Vec::new();
         for _ in 0..MAX_TRANSITIONS {
             if let State::Finished(outcome) = self.state {

@@ -46,7 +46,7 @@ impl Reach {
     /// Distance the inner antenna can be pushed ahead before it contains a
     /// point of the strip; with `corridor_only`, counting only the points
     /// in the body's corridor (obstacles in the way, not beside it).
-    fn inner_sweep(&self, pose: &Pose, points: &[Point], corridor_only: bool) -> f64 {
+    fn inner_sweep(&self, f: &Frame, points: impl Iterator<Item = Point>, corridor_only: bool) -> f64 {
         let r = self.inner_radius;
         let reach = if corridor_only {
             self.pass_half_width.min(r)
@@ -54,8 +54,8 @@ impl Reach {
             self.strip_half_width.min(r)
         };
         let mut free = (self.sensor_range - r).max(0.0);
-        for &p in points {
-            let l = pose.to_local(p);
+        for p in points {
+            let l = f.local(p);
             if l.x >= 0.0 && libm::fabs(l.y) <= reach {
                 free = free.min((l.x - libm::sqrt(r * r - l.y * l.y)).max(0.0));
             }
@@ -67,7 +67,7 @@ impl Reach {
     /// the strip, capped at `sensor_range − r_s` (the depth to which an
     /// empty strip is known to be empty).
     pub fn free_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
-        self.inner_sweep(pose, points, false)
+        self.inner_sweep(&Frame::new(pose), points.iter().copied(), false)
     }
 
     /// F of the boundary following: how far the car can drive ahead before
@@ -75,14 +75,15 @@ impl Reach {
     /// side), capped as [`Reach::free_distance`]. Points beside the
     /// corridor (the jambs of a doorway the body fits through) do not count.
     pub fn corridor_free_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
-        self.inner_sweep(pose, points, true)
+        self.inner_sweep(&Frame::new(pose), points.iter().copied(), true)
     }
 
     /// Whether Dscb holds a point of the body's corridor.
     pub fn outer_in_corridor(&self, pose: &Pose, points: &[Point]) -> bool {
         let (r, hw) = (self.outer_radius, self.pass_half_width);
+        let f = Frame::new(pose);
         points.iter().any(|&p| {
-            let l = pose.to_local(p);
+            let l = f.local(p);
             l.x >= 0.0 && libm::fabs(l.y) <= hw && l.x * l.x + l.y * l.y <= r * r
         })
     }
@@ -91,10 +92,15 @@ impl Reach {
     /// before it meets a point, capped where the corridor leaves the sensor
     /// range: the way is free to T when this is at least d(X, T).
     pub fn pass_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
+        self.pass_within(&Frame::new(pose), points.iter().copied())
+    }
+
+    /// [`Reach::pass_distance`] in frame `f`, over `points` in any order.
+    pub(super) fn pass_within(&self, f: &Frame, points: impl Iterator<Item = Point>) -> f64 {
         let (hw, front) = (self.pass_half_width, self.half_length + PASS_MARGIN);
         let mut free = (libm::sqrt((self.sensor_range * self.sensor_range - hw * hw).max(0.0)) - front).max(0.0);
-        for &p in points {
-            let l = pose.to_local(p);
+        for p in points {
+            let l = f.local(p);
             if l.x >= 0.0 && libm::fabs(l.y) <= hw {
                 free = free.min((l.x - front).max(0.0));
             }
@@ -109,14 +115,19 @@ impl Reach {
     /// `points` should include remembered ones beside and behind the car.
     /// 0 when no such place exists.
     pub fn go_distance(&self, pose: &Pose, points: &[Point]) -> f64 {
-        let front = self.inner_sweep(pose, points, true);
+        self.go_within(&Frame::new(pose), points.iter().copied())
+    }
+
+    /// [`Reach::go_distance`] in frame `f`, over `points` in the order the
+    /// caller would list them.
+    pub(super) fn go_within(&self, f: &Frame, points: impl Iterator<Item = Point> + Clone) -> f64 {
+        let front = self.inner_sweep(f, points.clone(), true);
         let rr = self.turn_radius;
         // Each point within `rr` of the heading line forbids the stops
         // closer to it than `rr`: an open interval of distances ahead.
         let mut forbidden: Vec<(f64, f64)> = points
-            .iter()
-            .filter_map(|&p| {
-                let l = pose.to_local(p);
+            .filter_map(|p| {
+                let l = f.local(p);
                 let half = rr * rr - l.y * l.y;
                 (half > 0.0).then(|| {
                     let c = libm::sqrt(half);
@@ -138,6 +149,37 @@ impl Reach {
             }
         }
         s.max(0.0)
+    }
+}
+
+/// A pose with its heading's sine and cosine taken once, so that
+/// [`Frame::local`] is [`Pose::to_local`] to the bit without two libm calls
+/// per point (they were most of Polyline Bug's cycle).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Frame {
+    x: f64,
+    y: f64,
+    sin: f64,
+    cos: f64,
+}
+
+impl Frame {
+    /// The frame of `pose`.
+    pub(super) fn new(pose: &Pose) -> Self {
+        Self {
+            x: pose.x,
+            y: pose.y,
+            sin: libm::sin(pose.theta),
+            cos: libm::cos(pose.theta),
+        }
+    }
+
+    /// `p` in the frame, with the arithmetic of [`Pose::to_local`].
+    #[inline]
+    pub(super) fn local(&self, p: Point) -> Point {
+        let dx = p.x - self.x;
+        let dy = p.y - self.y;
+        Point::new(self.cos * dx + self.sin * dy, -self.sin * dx + self.cos * dy)
     }
 }
 

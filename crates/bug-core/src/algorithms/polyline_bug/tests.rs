@@ -7,23 +7,8 @@ use crate::map::OccupancyGrid;
 use crate::params::{AlgorithmKind, Scenario};
 use crate::sim::Simulation;
 
-fn view(d_goal: f64, pass: f64, go: f64) -> View {
-    View {
-        pose: Pose::new(0.0, 0.0, 0.0),
-        goal: Point::new(d_goal, 0.0),
-        d_goal,
-        goal_error: 0.0,
-        free: go,
-        go_ahead: go,
-        side_open: false,
-        ahead_open: false,
-        toward: Some(Toward { pass, go }),
-        contact: false,
-        outer_hit: false,
-        left: (f64::INFINITY, 0),
-        right: (f64::INFINITY, 0),
-        open: (0.0, 0.0),
-    }
+fn view(d_goal: f64, pass: f64, go: f64) -> View<'static> {
+    View::fixed(d_goal, pass, go)
 }
 
 #[test]
