@@ -3,8 +3,10 @@
 //!
 //! Scenarios come from Moving AI `.scen` files (`--scen`, maps found in
 //! `--maps DIR`, beside the `.scen` or in `../maps/`) or from a TOML list
-//! (`--scenarios`). Runs go through a local rayon pool of `--jobs` threads;
-//! the rows come back in scenario order whatever the job count. `--shard
+//! (`--scenarios`). Runs go through a local rayon pool of `--jobs` threads,
+//! which take them from one queue, the longest problems first
+//! ([`schedule`]); the rows come back in scenario order whatever the job
+//! count. `--shard
 //! I/N` keeps the I-th of N contiguous blocks of scenarios, so concatenating
 //! the outputs of shards 0..N in order gives the unsharded output.
 //!
@@ -15,6 +17,7 @@
 //! `optimal_body`.
 
 use core::panic::AssertUnwindSafe;
+use core::sync::atomic::{AtomicUsize, Ordering};
 use std::io::IsTerminal;
 use std::panic::catch_unwind;
 use std::path::{Path, PathBuf};
@@ -27,7 +30,6 @@ use bug_core::prelude::*;
 use bug_core::reach::ReachReport;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use rayon::prelude::*;
 
 use crate::common::{Scale, file_name, load_params, parse_algorithm, write_text};
 use crate::results::{Row, summary, to_csv, to_jsonl};
@@ -200,16 +202,32 @@ pub fn chosen_algorithms(names: &[String]) -> Result<Vec<AlgorithmKind>> {
     names.iter().map(|n| parse_algorithm(n)).collect()
 }
 
+/// The length a problem's step limit scales with: its optimal length when
+/// known, else the straight distance S–T.
+fn reference_length(p: &Problem) -> f64 {
+    p.optimal
+        .filter(|o| *o > 0.0)
+        .unwrap_or_else(|| (p.goal - p.start.position()).norm())
+}
+
+/// The order in which the workers take the runs: the longest problems
+/// first (by [`reference_length`], which bounds a run's steps), so that the
+/// last runs to start are short ones and no worker ends alone on a long
+/// run while the others idle (longest processing time first). Ties keep
+/// the input order. The rows are put back in the input order.
+fn schedule(runs: &[(usize, AlgorithmKind)], problems: &[Problem]) -> Vec<usize> {
+    let length = |r: usize| reference_length(&problems[runs[r].0]);
+    let mut order: Vec<usize> = (0..runs.len()).collect();
+    order.sort_by(|&a, &b| length(b).total_cmp(&length(a)));
+    order
+}
+
 /// Runs one scenario; every failure, even a panic, becomes an `error` row.
 fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Row {
     let t0 = Instant::now();
     let mut params = params.clone();
     if factor > 0.0 {
-        let reference = p
-            .optimal
-            .filter(|o| *o > 0.0)
-            .unwrap_or_else(|| (p.goal - p.start.position()).norm());
-        let limit = (factor * reference / params.step).ceil().max(2000.0);
+        let limit = (factor * reference_length(p) / params.step).ceil().max(2000.0);
         params.max_steps = params.max_steps.min(limit as u64);
     }
     let result = catch_unwind(AssertUnwindSafe(|| {
@@ -281,21 +299,31 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         .num_threads(jobs)
         .build()
         .context("starting the worker threads")?;
+    let order = schedule(&runs, &problems);
+    let slots: Vec<OnceLock<Row>> = runs.iter().map(|_| OnceLock::new()).collect();
+    let taken = AtomicUsize::new(0);
     let t0 = Instant::now();
-    let rows: Vec<Row> = pool.install(|| {
-        runs.par_iter()
-            .map(|&(i, k)| {
-                let p = &problems[i];
-                let reach = *reaches[i].get_or_init(|| p.reach(&params));
-                let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
-                if let Some(b) = &bar {
-                    b.inc(1);
-                }
-                row
-            })
-            .collect()
+    // Every worker takes the next run of `order` until none is left: a
+    // shared queue, so the longest runs start first whatever the job count.
+    pool.broadcast(|_| {
+        while let Some(&r) = order.get(taken.fetch_add(1, Ordering::Relaxed)) {
+            let (i, k) = runs[r];
+            let p = &problems[i];
+            let reach = *reaches[i].get_or_init(|| p.reach(&params));
+            let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+            // Each run index is taken once, so its slot is empty.
+            let _ = slots[r].set(row);
+        }
     });
     let wall = t0.elapsed().as_secs_f64();
+    let rows: Vec<Row> = slots
+        .into_iter()
+        .map(OnceLock::into_inner)
+        .collect::<Option<_>>()
+        .context("a worker ended without reporting its run")?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }
@@ -344,6 +372,29 @@ mod tests {
         assert_eq!(even_sample(10, Some(4)), vec![0, 2, 5, 7]);
         assert_eq!(even_sample(3, Some(5)), vec![0, 1, 2]);
         assert_eq!(even_sample(3, None), vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn the_longest_problems_are_scheduled_first_ties_in_input_order() {
+        let map = alloc::sync::Arc::new(OccupancyGrid::new(10, 10, 1.0, Vector::zeros()).expect("map"));
+        let problem = |id: &str, optimal: Option<f64>, goal_x: f64| Problem {
+            id: id.to_string(),
+            map: map.clone(),
+            map_name: String::from("m"),
+            start: Pose::new(0.0, 0.0, 0.0),
+            goal: Point::new(goal_x, 0.0),
+            optimal,
+        };
+        // Optimal lengths 5 and 9; the third has none: its straight S–T, 7.
+        let problems = [
+            problem("a", Some(5.0), 1.0),
+            problem("b", Some(9.0), 1.0),
+            problem("c", None, 7.0),
+        ];
+        let (poly, arc) = (AlgorithmKind::PolylineBug, AlgorithmKind::ArcBug);
+        let runs: Vec<(usize, AlgorithmKind)> = (0..3).flat_map(|i| [(i, poly), (i, arc)]).collect();
+        // b (9) before c (7) before a (5); each problem's two runs in input order.
+        assert_eq!(schedule(&runs, &problems), vec![2, 3, 4, 5, 0, 1]);
     }
 
     #[test]
