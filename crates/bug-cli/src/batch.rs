@@ -222,8 +222,33 @@ fn schedule(runs: &[(usize, AlgorithmKind)], problems: &[Problem]) -> Vec<usize>
     order
 }
 
+/// `work(r)` for every run r on the threads of `pool`, which take the runs
+/// from one queue in the order of [`schedule`] (so the longest start first
+/// whatever the job count); the results in the order of `runs`.
+pub fn run_scheduled<T: Send + Sync>(
+    pool: &rayon::ThreadPool,
+    runs: &[(usize, AlgorithmKind)],
+    problems: &[Problem],
+    work: impl Fn(usize) -> T + Sync,
+) -> Result<Vec<T>> {
+    let order = schedule(runs, problems);
+    let slots: Vec<OnceLock<T>> = runs.iter().map(|_| OnceLock::new()).collect();
+    let taken = AtomicUsize::new(0);
+    pool.broadcast(|_| {
+        while let Some(&r) = order.get(taken.fetch_add(1, Ordering::Relaxed)) {
+            // Each run index is taken once, so its slot is empty.
+            let _ = slots[r].set(work(r));
+        }
+    });
+    slots
+        .into_iter()
+        .map(OnceLock::into_inner)
+        .collect::<Option<_>>()
+        .context("a worker ended without reporting its run")
+}
+
 /// Runs one scenario; every failure, even a panic, becomes an `error` row.
-fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Row {
+pub fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -> Row {
     let t0 = Instant::now();
     let mut params = params.clone();
     if factor > 0.0 {
@@ -299,31 +324,18 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         .num_threads(jobs)
         .build()
         .context("starting the worker threads")?;
-    let order = schedule(&runs, &problems);
-    let slots: Vec<OnceLock<Row>> = runs.iter().map(|_| OnceLock::new()).collect();
-    let taken = AtomicUsize::new(0);
     let t0 = Instant::now();
-    // Every worker takes the next run of `order` until none is left: a
-    // shared queue, so the longest runs start first whatever the job count.
-    pool.broadcast(|_| {
-        while let Some(&r) = order.get(taken.fetch_add(1, Ordering::Relaxed)) {
-            let (i, k) = runs[r];
-            let p = &problems[i];
-            let reach = *reaches[i].get_or_init(|| p.reach(&params));
-            let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
-            if let Some(b) = &bar {
-                b.inc(1);
-            }
-            // Each run index is taken once, so its slot is empty.
-            let _ = slots[r].set(row);
+    let rows = run_scheduled(&pool, &runs, &problems, |r| {
+        let (i, k) = runs[r];
+        let p = &problems[i];
+        let reach = *reaches[i].get_or_init(|| p.reach(&params));
+        let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
+        if let Some(b) = &bar {
+            b.inc(1);
         }
-    });
+        row
+    })?;
     let wall = t0.elapsed().as_secs_f64();
-    let rows: Vec<Row> = slots
-        .into_iter()
-        .map(OnceLock::into_inner)
-        .collect::<Option<_>>()
-        .context("a worker ended without reporting its run")?;
     if let Some(b) = bar {
         b.finish_and_clear();
     }

@@ -7,7 +7,11 @@
 //! - `steps_per_s`: full `Simulation::step()` (all seven blocks) of arc Bug
 //!   once it is boundary following on the default scenario; the same for
 //!   every algorithm in `steps_per_s_by_algorithm` (with the mode measured);
-//! - `runs_per_s`: whole default scenarios at step 1.0, per algorithm.
+//! - `runs_per_s`: whole default scenarios at step 1.0, per algorithm;
+//! - `batch_runs_per_s`: a batch of `BATCH_PROBLEMS` problems between
+//!   deterministic random free poses of the default map, every algorithm,
+//!   step 1.0 and the batch's step limit, on all cores through the batch's
+//!   own scheduler (`batch_jobs` threads): runs per wall second.
 //!
 //! Each figure is the median of five samples of `--seconds / 5` each.
 
@@ -20,8 +24,16 @@ use bug_core::maxrange::cast_fan_marching;
 use bug_core::prelude::*;
 use clap::Args;
 
-use crate::batch::chosen_algorithms;
-use crate::scenario::{default_map, default_scenario};
+use alloc::sync::Arc;
+
+use crate::batch::{chosen_algorithms, run_one, run_scheduled};
+use crate::scenario::{Problem, default_map, default_scenario};
+
+/// Problems of the `batch_runs_per_s` batch.
+const BATCH_PROBLEMS: usize = 8;
+
+/// The batch's default step limit factor (`bugsim batch --limit-factor`).
+const BATCH_LIMIT_FACTOR: f64 = 20.0;
 
 /// Arguments of `bugsim bench`.
 #[derive(Debug, Args)]
@@ -127,6 +139,50 @@ fn runs_per_s(map: &OccupancyGrid, kind: AlgorithmKind, budget: Duration) -> Res
     }))
 }
 
+/// Runs per second of a small batch on `jobs` threads (module docs).
+fn batch_runs_per_s(map: &OccupancyGrid, algorithms: &[AlgorithmKind], jobs: usize, budget: Duration) -> Result<f64> {
+    let shared = Arc::new(map.clone());
+    // Starts and goals from other poses than the ray figure's (another seed).
+    let poses = map.sample_free_poses(2 * BATCH_PROBLEMS, 0xD1B5_4A32_D192_ED03);
+    let problems: Vec<Problem> = poses
+        .chunks_exact(2)
+        .enumerate()
+        .map(|(i, pair)| Problem {
+            id: format!("bench#{i}"),
+            map: shared.clone(),
+            map_name: String::from("default.png"),
+            start: pair[0],
+            goal: pair[1].position(),
+            optimal: None,
+        })
+        .collect();
+    let runs: Vec<(usize, AlgorithmKind)> = (0..problems.len())
+        .flat_map(|i| algorithms.iter().map(move |&k| (i, k)))
+        .collect();
+    let params = Params {
+        step: 1.0,
+        ..Params::default()
+    };
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
+    let mut failed = None;
+    let rate = measure(budget, || {
+        let done = run_scheduled(&pool, &runs, &problems, |r| {
+            run_one(&problems[runs[r].0], runs[r].1, &params, BATCH_LIMIT_FACTOR)
+        });
+        match done {
+            Ok(rows) => rows.len() as u64,
+            Err(e) => {
+                failed = Some(e);
+                1
+            }
+        }
+    });
+    match failed {
+        Some(e) => Err(e),
+        None => Ok(rate),
+    }
+}
+
 /// Runs `bugsim bench`.
 pub fn execute(args: &BenchArgs) -> Result<()> {
     if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= 600.0) {
@@ -155,6 +211,7 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
         );
     }
     let cpus = std::thread::available_parallelism().map_or(1, usize::from);
+    let batch = batch_runs_per_s(&map, &algorithms, cpus, budget)?;
     if args.json {
         let v = serde_json::json!({
             "map": "default.png",
@@ -166,6 +223,8 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
             "steps_mode": mode.name(),
             "steps_per_s_by_algorithm": steps_by,
             "runs_per_s": runs,
+            "batch_runs_per_s": batch,
+            "batch_jobs": cpus,
         });
         println!("{v}");
         return Ok(());
@@ -190,5 +249,10 @@ pub fn execute(args: &BenchArgs) -> Result<()> {
             v.as_f64().unwrap_or(0.0)
         );
     }
+    println!(
+        "{:<50} {:>14.2}",
+        format!("batch runs ({BATCH_PROBLEMS} problems x every algorithm, {cpus} jobs)"),
+        batch
+    );
     Ok(())
 }

@@ -40,6 +40,8 @@ fn bench_json_has_every_figure() {
     assert!(v["rays_per_s"].as_f64().is_some_and(|r| r > 0.0), "{v}");
     assert!(v["steps_per_s"].as_f64().is_some_and(|r| r > 0.0), "{v}");
     assert_eq!(v["steps_algorithm"], "arc-bug");
+    assert!(v["batch_runs_per_s"].as_f64().is_some_and(|r| r > 0.0), "{v}");
+    assert!(v["batch_jobs"].as_u64().is_some_and(|j| j >= 1), "{v}");
     let runs = v["runs_per_s"].as_object().expect("runs object");
     let steps = v["steps_per_s_by_algorithm"].as_object().expect("steps object");
     for name in bug_algorithms() {
