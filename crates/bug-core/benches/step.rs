@@ -9,8 +9,9 @@
 //! had just pushed the step's own data out of the caches.
 
 use core::hint::black_box;
+use core::time::Duration;
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use bug_core::io::load_image_map;
 use bug_core::prelude::*;
