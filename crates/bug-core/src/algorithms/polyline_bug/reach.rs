@@ -233,6 +233,29 @@ mod tests {
     }
 
     #[test]
+    fn a_frame_maps_points_as_pose_to_local_does_to_the_bit() {
+        // Headings all round (and beyond ±π) and points far and near: the
+        // frame's one sine and cosine must give Pose::to_local's bits.
+        for i in 0..200 {
+            let k = f64::from(i);
+            let pose = Pose::new(13.7 * k - 900.0, 0.37 * k * k - 50.0, 0.071 * k - 7.0);
+            let f = Frame::new(&pose);
+            for p in [
+                Point::new(0.1 * k, -3.0 * k),
+                Point::new(1e3 - k, 0.5),
+                Point::new(pose.x, pose.y + 1.0),
+            ] {
+                let (a, b) = (f.local(p), pose.to_local(p));
+                assert_eq!(
+                    (a.x.to_bits(), a.y.to_bits()),
+                    (b.x.to_bits(), b.y.to_bits()),
+                    "{pose:?} {p:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
     fn pass_distance_is_the_body_corridor() {
         let pose = Pose::new(0.0, 0.0, 0.0);
         let r = reach();
