@@ -176,7 +176,7 @@ mod tests;
 mod view;
 
 pub use reach::Reach;
-use view::{Toward, View};
+use view::View;
 
 /// Index of Dscs, the inner half-disc antenna.
 pub const INNER: usize = 0;
@@ -291,6 +291,9 @@ pub struct PolylineBug {
     /// guard alone: the car may come back beside or behind a point that
     /// `nearby` has forgotten and the sensor cannot see again.
     guarded: PointMemory,
+    /// This cycle's points of `nearby`, listed once for the many passes
+    /// over them.
+    near: Vec<Point>,
     body: Body,
     step: f64,
     max_turn: f64,
@@ -360,6 +363,7 @@ impl PolylineBug {
             lap: Vec::new(),
             nearby: PointMemory::new(MEMORY_CELL),
             guarded: PointMemory::new(MEMORY_CELL),
+            near: Vec::new(),
             body: params.body(),
             step: params.step,
             max_turn: params.turn_per_step(),
@@ -449,7 +453,7 @@ impl Algorithm for PolylineBug {
             own = detect(&p.pose, points, &self.antennae, &self.body);
             &own
         };
-        let view = self.view(p, readings);
+        let view = View::new(self, p, readings);
         let mut events = Vec::new();
         for _ in 0..MAX_TRANSITIONS {
             if let State::Finished(outcome) = self.state {
