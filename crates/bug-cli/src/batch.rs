@@ -32,6 +32,7 @@ use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
 use crate::common::{Scale, file_name, load_params, parse_algorithm, write_text};
+use crate::output::check_outputs;
 use crate::results::{Row, summary, to_csv, to_jsonl};
 use crate::scenario::{MapCache, Problem, problem_of};
 
@@ -290,6 +291,7 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
     if !(args.limit_factor.is_finite() && args.limit_factor >= 0.0) {
         bail!("--limit-factor {}: must be a non-negative number", args.limit_factor);
     }
+    check_outputs(&[("--csv", args.csv.as_deref()), ("--jsonl", args.jsonl.as_deref())])?;
     let algorithms = chosen_algorithms(&args.algo)?;
     let params = batch_params(args)?;
     let jobs = match args.jobs {

@@ -149,9 +149,9 @@ pub fn parse_algorithm(name: &str) -> Result<AlgorithmKind> {
     Ok(name.parse::<AlgorithmKind>()?)
 }
 
-/// Writes a text file, naming it on failure.
+/// Writes a text file whole or not at all, naming it on failure.
 pub fn write_text(path: &Path, text: &str) -> Result<()> {
-    std::fs::write(path, text).with_context(|| format!("writing {}", path.display()))
+    crate::output::write_atomic(path, text.as_bytes())
 }
 
 /// The one-line summary of one run's report, as `run` and `demo` print it.

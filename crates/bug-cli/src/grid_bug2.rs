@@ -68,6 +68,7 @@ struct JsonReport {
 
 /// Runs `bugsim grid-bug2`.
 pub fn execute(args: &GridBug2Args) -> Result<()> {
+    crate::output::check_outputs(&[("--csv", args.csv.as_deref())])?;
     let map = load_map(&args.map)?;
     let mut planner = GridBug2::new(&map);
     if let Some(n) = args.max_steps {

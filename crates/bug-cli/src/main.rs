@@ -11,6 +11,7 @@ mod demo;
 mod grid_bug2;
 mod hil;
 mod mapcmd;
+mod output;
 mod picture;
 mod render;
 mod results;

@@ -4,9 +4,10 @@
 //! --gif` and `bugsim demo` drive a run through [`drive`] or [`drive_sim`],
 //! the pictures [`PictureArgs`] asks for written as it goes.
 
+use alloc::rc::Rc;
 use alloc::sync::Arc;
-use std::fs::File;
-use std::io::BufWriter;
+use core::cell::RefCell;
+use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -18,6 +19,7 @@ use image::codecs::gif::{GifEncoder, Repeat};
 use image::{Delay, RgbaImage};
 use resvg::{tiny_skia, usvg};
 
+use crate::output::{check_outputs, write_atomic};
 use crate::svg::{SvgOptions, default_zoom, frame_to_svg};
 
 /// Picture outputs, shared by `run` and `render`.
@@ -101,13 +103,32 @@ fn to_rgba(pixmap: tiny_skia::Pixmap) -> Result<RgbaImage> {
 /// Frames kept when the GIF's interval is automatic: between this and twice it.
 const GIF_FRAMES: usize = 80;
 
+/// A GIF's bytes, kept in memory while it is encoded and written whole at
+/// the end ([`write_atomic`]): the encoder owns its writer and cannot give
+/// it back, so it writes into this shared buffer.
+#[derive(Debug, Clone, Default)]
+struct SharedBytes(Rc<RefCell<Vec<u8>>>);
+
+impl Write for SharedBytes {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.0.borrow_mut().extend_from_slice(buf);
+        Ok(buf.len())
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        Ok(())
+    }
+}
+
 /// GIF frames to a file: encoded as they come for a fixed interval; with an
 /// automatic one, kept as SVG text and thinned (every other frame dropped,
 /// interval doubled) whenever twice [`GIF_FRAMES`] pile up, then encoded at
-/// the end — one pass over the run, bounded memory.
+/// the end — one pass over the run, bounded memory. The file appears, whole,
+/// when the run ends.
 struct GifOut {
     path: PathBuf,
-    encoder: GifEncoder<BufWriter<File>>,
+    encoder: GifEncoder<SharedBytes>,
+    bytes: SharedBytes,
     every: u64,
     auto: bool,
     pending: Vec<(u64, String)>,
@@ -115,14 +136,15 @@ struct GifOut {
 
 impl GifOut {
     fn create(path: &Path, every: Option<u64>) -> Result<Self> {
-        let file = File::create(path).with_context(|| format!("writing {}", path.display()))?;
-        let mut encoder = GifEncoder::new_with_speed(BufWriter::new(file), 20);
+        let bytes = SharedBytes::default();
+        let mut encoder = GifEncoder::new_with_speed(bytes.clone(), 20);
         encoder
             .set_repeat(Repeat::Infinite)
             .with_context(|| format!("writing {}", path.display()))?;
         Ok(Self {
             path: path.to_path_buf(),
             encoder,
+            bytes,
             every: every.unwrap_or(1),
             auto: every.is_none(),
             pending: Vec::new(),
@@ -159,7 +181,14 @@ impl GifOut {
         for (_, svg) in core::mem::take(&mut self.pending) {
             self.encode(&svg, 80)?;
         }
-        self.encode(last, 2500)
+        self.encode(last, 2500)?;
+        let Self {
+            path, encoder, bytes, ..
+        } = self;
+        // Dropping the encoder writes the GIF's trailer into the buffer.
+        drop(encoder);
+        let data = bytes.0.take();
+        write_atomic(&path, &data)
     }
 }
 
@@ -194,6 +223,11 @@ pub fn drive_sim(mut sim: Simulation, pics: &PictureArgs, trace: bool) -> Result
     if trace {
         sim = sim.with_trace();
     }
+    check_outputs(&[
+        ("--svg", pics.svg.as_deref()),
+        ("--png", pics.png.as_deref()),
+        ("--gif", pics.gif.as_deref()),
+    ])?;
     let mut gif = pics
         .gif
         .as_deref()
@@ -261,10 +295,10 @@ pub fn drive_sim(mut sim: Simulation, pics: &PictureArgs, trace: bool) -> Result
             },
         );
         if let Some(path) = &pics.svg {
-            std::fs::write(path, &svg).with_context(|| format!("writing {}", path.display()))?;
+            write_atomic(path, svg.as_bytes())?;
         }
         if let Some(path) = &pics.png {
-            std::fs::write(path, svg_to_png(&svg)?).with_context(|| format!("writing {}", path.display()))?;
+            write_atomic(path, &svg_to_png(&svg)?)?;
         }
     }
     Ok((report, sim.trace().cloned()))

@@ -15,6 +15,7 @@ use clap::Args;
 use serde::Serialize;
 
 use crate::common::{report_line, write_text};
+use crate::output::check_outputs;
 use crate::picture::{PictureArgs, drive_sim};
 use crate::scenario::ScenarioArgs;
 
@@ -45,6 +46,7 @@ pub struct RunArgs {
 /// Runs `bugsim run` (and `bugsim render`): the scenario with the pictures
 /// asked for, then the summary, report and trace.
 pub fn execute(args: &RunArgs) -> Result<()> {
+    check_outputs(&[("--json", args.json.as_deref()), ("--trace", args.trace.as_deref())])?;
     let (scenario, map_name) = args.scenario.build(args.trace_every)?;
     // The scenario is validated, so only a bad body or tolerance could fail
     // here, and those fail the simulation below with the reason.

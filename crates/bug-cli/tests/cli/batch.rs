@@ -278,3 +278,31 @@ fn input_errors_are_one_line_each() {
         ],
     ));
 }
+
+#[test]
+fn an_unwritable_output_is_refused_before_the_first_run() {
+    let t = fixture();
+    for (flag, path) in [("--csv", "lost/rows.csv"), ("--jsonl", "lost/rows.jsonl")] {
+        let o = batch(t.path(), &[flag, path]);
+        assert_error(&o, &format!("{flag} {path}: the folder lost does not exist"));
+        // Refused up front: no run happened, so no summary was printed.
+        assert_eq!(stdout(&o), "", "{flag}: nothing ran");
+    }
+    let o = batch(t.path(), &["--csv", "scen"]);
+    assert_error(&o, "--csv scen: is a folder, not a file");
+    // A written CSV replaces an older one whole and leaves no temporary file.
+    std::fs::write(
+        t.path().join("rows.csv"),
+        "an older, longer file than the batch writes\n".repeat(100),
+    )
+    .expect("old csv");
+    assert_ok(&batch(t.path(), &["--csv", "rows.csv"]));
+    let csv = std::fs::read_to_string(t.path().join("rows.csv")).expect("csv");
+    assert!(csv.starts_with("id,") && !csv.contains("older"), "{csv}");
+    let mut names: Vec<String> = std::fs::read_dir(t.path())
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["maps", "rows.csv", "scen"]);
+}

@@ -201,3 +201,39 @@ fn run_errors_are_one_line_each() {
         "--zoom 0: must lie in (0, 64]",
     );
 }
+
+#[test]
+fn run_refuses_an_unwritable_output_before_running_and_writes_files_whole() {
+    let t = tempfile::tempdir().expect("tempdir");
+    let m = map("empty.png");
+    let m = m.to_string_lossy();
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "run", "--map", &m, "--start", "60,120,0", "--walk", "100", "--algo", "arc-bug",
+        ];
+        args.extend_from_slice(extra);
+        run_in(t.path(), &args)
+    };
+    for flag in ["--json", "--trace", "--svg", "--png", "--gif"] {
+        let o = run(&[flag, "gone/out.file"]);
+        assert_error(&o, &format!("{flag} gone/out.file: the folder gone does not exist"));
+        assert_eq!(stdout(&o), "", "{flag}: refused before the run, so no report line");
+    }
+    let line = assert_ok(&run(&[
+        "--json", "r.json", "--trace", "r.csv", "--svg", "r.svg", "--gif", "r.gif",
+    ]));
+    assert!(line.starts_with("arc-bug on empty.png: goal"), "{line}");
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(t.path().join("r.json")).expect("json")).expect("whole JSON");
+    assert_eq!(json["outcome"], "goal");
+    assert!(
+        gif_frames(&t.path().join("r.gif")) > 1,
+        "the GIF decodes, trailer and all"
+    );
+    let mut names: Vec<String> = std::fs::read_dir(t.path())
+        .expect("dir")
+        .map(|e| e.expect("entry").file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    assert_eq!(names, ["r.csv", "r.gif", "r.json", "r.svg"], "no temporary file left");
+}
