@@ -92,3 +92,21 @@ pub fn run(scenario: Scenario) -> Run {
         scenario,
     }
 }
+
+/// No step both moves and turns, and the mode says which one it did.
+pub fn assert_piecewise_straight(trace: &Trace) {
+    for w in trace.rows.windows(2) {
+        let (a, b) = (w[0].pose, w[1].pose);
+        let moved = a.x != b.x || a.y != b.y;
+        let turned = a.theta != b.theta;
+        assert!(!(moved && turned), "step {} both moves and turns", w[1].step);
+        match w[1].mode {
+            Mode::Align | Mode::AvoidTurn | Mode::ApproachTurn => {
+                assert!(!moved, "step {}: {} moved", w[1].step, w[1].mode.name())
+            }
+            Mode::GoToGoal | Mode::Straight => assert!(!turned, "step {}: {} turned", w[1].step, w[1].mode.name()),
+            Mode::Stopped => assert!(!moved && !turned, "step {}: stopped but changed", w[1].step),
+            other => panic!("step {}: a point-turn vehicle has no mode {}", w[1].step, other.name()),
+        }
+    }
+}

@@ -16,7 +16,7 @@ use core::cell::RefCell;
 use bug_core::prelude::*;
 use bug_tests::checker::assert_no_overlap;
 use bug_tests::random::random_scenario;
-use bug_tests::{Run, TEST_MAPS, run, standard_scenario, standard_start_goal};
+use bug_tests::{Run, TEST_MAPS, assert_piecewise_straight, run, standard_scenario, standard_start_goal};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 
@@ -25,24 +25,6 @@ const PATENT_STEP: f64 = 0.02;
 
 fn run_map(name: &str, step: f64) -> Run {
     run(standard_scenario(name, AlgorithmKind::PolylineBug, step))
-}
-
-/// No step both moves and turns, and the mode says which one it did.
-fn assert_piecewise_straight(trace: &Trace) {
-    for w in trace.rows.windows(2) {
-        let (a, b) = (w[0].pose, w[1].pose);
-        let moved = a.x != b.x || a.y != b.y;
-        let turned = a.theta != b.theta;
-        assert!(!(moved && turned), "step {} both moves and turns", w[1].step);
-        match w[1].mode {
-            Mode::Align | Mode::AvoidTurn | Mode::ApproachTurn => {
-                assert!(!moved, "step {}: {} moved", w[1].step, w[1].mode.name())
-            }
-            Mode::GoToGoal | Mode::Straight => assert!(!turned, "step {}: {} turned", w[1].step, w[1].mode.name()),
-            Mode::Stopped => assert!(!moved && !turned, "step {}: stopped but changed", w[1].step),
-            other => panic!("step {}: polyline Bug has no mode {}", w[1].step, other.name()),
-        }
-    }
 }
 
 /// Checks every run must pass, whatever the map: no overlap, a piecewise

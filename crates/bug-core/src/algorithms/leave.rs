@@ -98,8 +98,12 @@ pub struct MLine {
 impl MLine {
     /// Whether the rule holds at `v` (its goal is T).
     pub fn holds(&self, v: &LeaveView) -> bool {
-        segment_distance(v.position, self.start, v.goal) <= self.tolerance
-            && v.goal_distance <= v.hit_distance - self.margin
+        self.meets(v.position, v.goal) && v.goal_distance <= v.hit_distance - self.margin
+    }
+
+    /// Whether `position` lies on the m-line S–`goal` (within `tolerance`).
+    pub fn meets(&self, position: Point, goal: Point) -> bool {
+        segment_distance(position, self.start, goal) <= self.tolerance
     }
 }
 

@@ -4,6 +4,8 @@
 //! - [`go_to_goal::GoToGoal`]: align, then drive straight (no avoidance).
 //! - [`polyline_bug::PolylineBug`]: the patent's polyline Bug (折线 BUG).
 //! - [`arc_bug::ArcBug`]: the patent's arc Bug (圆弧 BUG), car-like, with tentacles.
+//! - the classic family ([`classic`]): Bug0, Bug1, Bug2, DistBug, Alg1 and
+//!   Alg2, each a [`classic::Rule`] on polyline Bug's boundary follower.
 //!
 //! # The shared vocabulary
 //! Every Bug algorithm is a state enum with a pure `decide`, written in
@@ -23,6 +25,7 @@
 
 pub mod arc_bug;
 pub mod circuit;
+pub mod classic;
 pub mod go_to_goal;
 pub mod leave;
 pub mod memory;
@@ -45,5 +48,9 @@ pub fn create(kind: AlgorithmKind, params: &Params) -> Box<dyn Algorithm> {
         AlgorithmKind::GoToGoal => Box::new(go_to_goal::GoToGoal::new(params)),
         AlgorithmKind::PolylineBug => Box::new(polyline_bug::PolylineBug::new(params)),
         AlgorithmKind::ArcBug => Box::new(arc_bug::ArcBug::new(params)),
+        classic => {
+            let rule = classic::Rule::for_kind(classic, polyline_bug::PolylineBug::tuning(params));
+            Box::new(polyline_bug::PolylineBug::with_rule(params, rule))
+        }
     }
 }

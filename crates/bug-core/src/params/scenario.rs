@@ -23,6 +23,18 @@ pub enum AlgorithmKind {
     PolylineBug,
     /// Arc Bug (圆弧 BUG): car-like arcs chosen with tentacles; no turning on the spot.
     ArcBug,
+    /// Bug0: follow the boundary until the way toward T is free (incomplete).
+    Bug0,
+    /// Bug1 (Lumelsky & Stepanov 1987): go round, leave at the closest point.
+    Bug1,
+    /// Bug2 (Lumelsky & Stepanov 1987): leave on the m-line closer than H.
+    Bug2,
+    /// DistBug (Kamon & Rivlin 1997): leave when the next hit would be closer.
+    DistBug,
+    /// Alg1 (Sankaranarayanan & Vidyasagar 1990): Bug2 with a memory of hit and leave points.
+    Alg1,
+    /// Alg2 (Sankaranarayanan & Vidyasagar 1990): least-distance leave with that memory.
+    Alg2,
 }
 
 impl AlgorithmKind {
@@ -31,6 +43,12 @@ impl AlgorithmKind {
         AlgorithmKind::GoToGoal,
         AlgorithmKind::PolylineBug,
         AlgorithmKind::ArcBug,
+        AlgorithmKind::Bug0,
+        AlgorithmKind::Bug1,
+        AlgorithmKind::Bug2,
+        AlgorithmKind::DistBug,
+        AlgorithmKind::Alg1,
+        AlgorithmKind::Alg2,
     ];
 
     /// The CLI name (`go-to-goal`, ...).
@@ -39,6 +57,29 @@ impl AlgorithmKind {
             AlgorithmKind::GoToGoal => "go-to-goal",
             AlgorithmKind::PolylineBug => "polyline-bug",
             AlgorithmKind::ArcBug => "arc-bug",
+            AlgorithmKind::Bug0 => "bug0",
+            AlgorithmKind::Bug1 => "bug1",
+            AlgorithmKind::Bug2 => "bug2",
+            AlgorithmKind::DistBug => "dist-bug",
+            AlgorithmKind::Alg1 => "alg1",
+            AlgorithmKind::Alg2 => "alg2",
+        }
+    }
+
+    /// One line saying what the algorithm does (menus, `--help`).
+    pub fn summary(self) -> &'static str {
+        match self {
+            AlgorithmKind::GoToGoal => "rotate toward T and drive straight; no avoidance",
+            AlgorithmKind::PolylineBug => {
+                "the patent's polyline Bug: straight lines, turns on the spot, VisBug or DistBug leaves"
+            }
+            AlgorithmKind::ArcBug => "the patent's arc Bug: car-like arcs chosen among tentacles",
+            AlgorithmKind::Bug0 => "follow the boundary until the way toward T is free (incomplete)",
+            AlgorithmKind::Bug1 => "go once round the obstacle, leave at its point closest to T",
+            AlgorithmKind::Bug2 => "leave where the m-line S-T is met closer to T than H",
+            AlgorithmKind::DistBug => "leave when the next hit would be a step closer to T than H",
+            AlgorithmKind::Alg1 => "Bug2 closer than every m-line point, turning round at remembered points",
+            AlgorithmKind::Alg2 => "leave closer than every point visited, turning round at remembered points",
         }
     }
 

@@ -6,10 +6,11 @@ use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use crate::action::{Event, Mode, Outcome};
+use crate::algorithms::classic::{Laps, Rule};
 use crate::algorithms::go_to_goal::ALIGN_TOLERANCE;
 use crate::algorithms::{Circuit, LeaveView, Transition};
 use crate::drive::Motion;
-use crate::geom::Side;
+use crate::geom::{Side, distance};
 
 use super::view::OPEN_SIDE_FIRST;
 use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, View};
@@ -25,17 +26,28 @@ impl PolylineBug {
             State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
         ) && let Some(c) = self.circuit
         {
-            if self.leave_holds(v, &c) {
+            let leave = match self.rule {
+                Rule::Patent => self.leave_holds(v, &c),
+                _ => self.classic_leave(v, &c),
+            };
+            if leave {
                 events.push(Event::Leave(v.pose.position()));
+                self.rule.on_leave(v.pose.position());
+                self.last_leave = Some(v.pose.position());
                 self.last_leave_distance = v.d_goal;
-                self.circuit = None;
+                self.left = self.circuit.take();
                 state = State::Align;
-            } else if self.lap_closed(v) {
-                state = self.close_lap(v, c);
+            } else if self.rule.laps() != Laps::Ignore && self.lap_closed(v) {
+                state = match self.rule.laps() {
+                    Laps::Circumnavigate => self.circumnavigated(v, c),
+                    _ => self.close_lap(v, c),
+                };
+            } else if self.rule.turns_round(v.pose.position(), c.hit, self.lap_radius) {
+                state = self.turn_round_here(v, c);
             }
         }
         match (state, self.circuit) {
-            (State::Align, _) => self.align(v),
+            (State::Align, _) => self.align(v, events),
             (State::GoToGoal, _) => self.go_to_goal(v, events),
             (State::AvoidTurn { turned }, Some(c)) => self.avoid_turn(v, c, turned),
             (State::Straight { walked }, Some(_)) => self.straight_segment(v, walked),
@@ -50,15 +62,23 @@ impl PolylineBug {
         }
     }
 
-    /// Align-turn toward T; aligned, go to goal. A refused turn is stuck.
-    pub(super) fn align(&self, v: &View) -> Step {
+    /// Align-turn toward T; aligned, go to goal. A refused turn is stuck,
+    /// but for a classic rule's leave: it steps ahead where it cannot turn
+    /// (steering out from beside a wall), and where it can do neither the
+    /// way toward T is blocked, a hit point here.
+    pub(super) fn align(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
         if libm::fabs(v.goal_error) <= ALIGN_TOLERANCE {
             return Transition::Enter(State::GoToGoal);
         }
         let angle = v.goal_error.clamp(-self.max_turn, self.max_turn);
         match self.turn(&v.pose, angle, Mode::Align) {
             Some(act) => Transition::Act(act, State::Align),
-            None => Transition::Enter(State::Finished(Outcome::Stuck)),
+            // A classic rule's leave beside a wall steers out.
+            None => match (&self.rule, self.depart_step(v)) {
+                (Rule::Patent, _) => Transition::Enter(State::Finished(Outcome::Stuck)),
+                (_, Some(act)) => Transition::Act(act, State::Align),
+                (_, None) => self.hit(v, events),
+            },
         }
     }
 
@@ -80,7 +100,26 @@ impl PolylineBug {
         {
             return Transition::Act(act, State::GoToGoal);
         }
-        events.push(Event::Hit(v.pose.position()));
+        self.hit(v, events)
+    }
+
+    /// Hit point H here: the classic rule may end the run (Bug1 blocked at
+    /// its leave point); else the following starts.
+    fn hit(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
+        let here = v.pose.position();
+        let failed = self.last_leave.filter(|l| distance(*l, here) <= self.step);
+        if let (Some(_), Some(left), true) = (failed, self.left, self.rule.takes_back_failed_leaves()) {
+            // The scan read the way toward T free and the drive found it
+            // was not: no leave after all. Follow on round the same H and
+            // do not leave near here again.
+            self.failed_leave = failed;
+            self.circuit = Some(left);
+            return Transition::Enter(State::AvoidTurn { turned: 0.0 });
+        }
+        events.push(Event::Hit(here));
+        if let Some(outcome) = self.rule.on_hit(v.pose.position(), v.d_goal, self.last_leave_distance) {
+            return Transition::Enter(State::Finished(outcome));
+        }
         self.start_following(v);
         Transition::Enter(State::AvoidTurn { turned: 0.0 })
     }
@@ -192,7 +231,7 @@ impl PolylineBug {
     /// by F, and never to a place where the car cannot turn unless a place
     /// to turn lies further ahead (through a doorway the body fits). None
     /// when the car must avoid-turn instead.
-    fn walk_length(&self, v: &View, left: f64) -> Option<f64> {
+    pub(super) fn walk_length(&self, v: &View, left: f64) -> Option<f64> {
         if v.contact {
             return None;
         }

@@ -85,12 +85,7 @@ impl PolylineBug {
                 return State::Finished(Outcome::Unreachable);
             }
         }
-        let mut round = c;
-        round.turn_round();
-        self.circuit = Some(round);
-        self.lap.clear();
-        self.lap.push(v.pose.position());
-        State::AvoidTurn { turned: 0.0 }
+        self.turn_round_here(v, c)
     }
 }
 

@@ -161,6 +161,7 @@ use alloc::vec::Vec;
 use core::f64::consts::PI;
 
 use crate::action::{Algorithm, Decision, Mode, Needs, Outcome, Perception};
+use crate::algorithms::classic::{Rule, Tuning};
 use crate::algorithms::{Circuit, DistBug, PointMemory, Transition, VisOrDist};
 use crate::antenna::{Antenna, AntennaShape, detect};
 use crate::collision::Body;
@@ -168,6 +169,7 @@ use crate::drive::Motion;
 use crate::geom::Point;
 use crate::params::Params;
 
+mod classic;
 mod follow;
 mod lap;
 mod reach;
@@ -315,11 +317,27 @@ pub struct PolylineBug {
     /// The leave rule: VisBug or DistBug, both a margin closer to T than
     /// the last leave point.
     leave: VisOrDist,
+    /// Which algorithm drives this follower: the patent's rule or a
+    /// classic one (`algorithms::classic`).
+    rule: Rule,
+    /// The last leave point L(n−1).
+    last_leave: Option<Point>,
+    /// A leave point at which go-to-goal hit at once: a classic rule that
+    /// reads the way toward T from the scan does not leave again near it.
+    failed_leave: Option<Point>,
+    /// The circuit the last leave ended, resumed when that leave fails.
+    left: Option<Circuit>,
 }
 
 impl PolylineBug {
     /// A Polyline Bug for `params` (not validated here).
     pub fn new(params: &Params) -> Self {
+        Self::with_rule(params, Rule::Patent)
+    }
+
+    /// The follower driven by `rule` (a classic Bug algorithm on polyline
+    /// Bug's boundary following), for `params` (not validated here).
+    pub fn with_rule(params: &Params, rule: Rule) -> Self {
         let (length, width) = (params.rect_length, params.rect_width);
         let half = width / 2.0;
         let antenna = |name, shape| Antenna { name, shape };
@@ -381,7 +399,16 @@ impl PolylineBug {
                     min_reach: contact_slack(params.step),
                 },
             },
+            rule,
+            last_leave: None,
+            failed_leave: None,
+            left: None,
         }
+    }
+
+    /// The tuning classic rules need for `params`.
+    pub fn tuning(params: &Params) -> Tuning {
+        Tuning::new(params, contact_slack(params.step))
     }
 
     /// Keeps the boundary following's motions for retracing (not the
@@ -427,7 +454,7 @@ fn contact_slack(step: f64) -> f64 {
 
 impl Algorithm for PolylineBug {
     fn name(&self) -> &'static str {
-        "polyline-bug"
+        self.rule.name()
     }
 
     fn antennae(&self) -> &[Antenna] {
@@ -444,6 +471,7 @@ impl Algorithm for PolylineBug {
 
     fn decide(&mut self, p: &Perception<'_>) -> Decision {
         let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
+        self.rule.start(p.pose.position());
         self.remember(&p.pose, points);
         // A pilot that skipped the antenna block: read them here.
         let own;
