@@ -54,7 +54,7 @@ pub struct BatchArgs {
     /// TOML scenario list (maps, starts, goals); see docs/cli.md.
     #[arg(long)]
     pub scenarios: Vec<PathBuf>,
-    /// Algorithm (repeatable; default: every Bug algorithm).
+    /// Algorithm (repeatable; `all` or none: every Bug algorithm).
     #[arg(long)]
     pub algo: Vec<String>,
     /// World units per map cell: auto (the car fits in one cell; default for
@@ -185,10 +185,10 @@ fn parse_shard(s: &str) -> Result<(usize, usize)> {
     Ok((i, n))
 }
 
-/// The algorithms to run: those named, else every one but go-to-goal (when
-/// there are others).
+/// The algorithms to run: those named, else (or for `all`) every one but
+/// go-to-goal (when there are others).
 pub fn chosen_algorithms(names: &[String]) -> Result<Vec<AlgorithmKind>> {
-    if names.is_empty() {
+    if names.is_empty() || names.iter().any(|n| n == "all") {
         let bugs: Vec<AlgorithmKind> = AlgorithmKind::ALL
             .iter()
             .copied()

@@ -58,6 +58,12 @@ pub const PAGES: &[Page] = &[
     page!("user-manual", "User manual", "user-manual"),
     page!("polyline-bug", "Polyline Bug", "user-manual"),
     page!("arc-bug", "Arc Bug", "user-manual"),
+    page!("bug0", "Bug0", "user-manual"),
+    page!("bug1", "Bug1", "user-manual"),
+    page!("bug2", "Bug2", "user-manual"),
+    page!("dist-bug", "DistBug", "user-manual"),
+    page!("alg1", "Alg1", "user-manual"),
+    page!("alg2", "Alg2", "user-manual"),
     page!("blocks", "The seven blocks", "user-manual"),
     page!(
         "gui-and-simulation",

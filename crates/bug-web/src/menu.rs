@@ -119,7 +119,10 @@ fn file_menu(ui: &mut egui::Ui, out: &mut Actions) {
 fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     ui.menu_button("Algorithm", |ui| {
         for &kind in AlgorithmKind::ALL {
-            let clicked = ui.radio(app.doc().algorithm == kind, kind.name()).clicked();
+            let clicked = ui
+                .radio(app.doc().algorithm == kind, kind.name())
+                .on_hover_text(kind.summary())
+                .clicked();
             out.push_if(clicked, Action::SetAlgorithm(kind));
         }
     });

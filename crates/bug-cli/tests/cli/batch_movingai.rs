@@ -1,7 +1,10 @@
 //! The CI benchmark batch: four Moving AI maps of different character from
 //! ../shared/data (open arena, dungeon rooms, a maze, a grid of rooms), 50
-//! evenly sampled problems each, every Bug algorithm, two jobs. The numbers
-//! it prints go into BENCHMARKS.md; here it checks that the runs are sound.
+//! evenly sampled problems each, the two patent algorithms, two jobs. The
+//! numbers it prints go into BENCHMARKS.md; here it checks that the runs are
+//! sound. The classic family runs on the same batch in `bugsim study`'s
+//! figures (BENCHMARKS.md), not here: eight algorithms would take CI ~4×
+//! as long.
 
 use std::collections::HashMap;
 
@@ -16,8 +19,8 @@ const SCEN: [&str; 4] = [
 ];
 
 #[test]
-fn four_movingai_maps_fifty_problems_each_every_algorithm() {
-    let Some(data) = shared_data("four_movingai_maps_fifty_problems_each_every_algorithm") else {
+fn four_movingai_maps_fifty_problems_each_both_patent_algorithms() {
+    let Some(data) = shared_data("four_movingai_maps_fifty_problems_each_both_patent_algorithms") else {
         return;
     };
     let t = tempfile::tempdir().expect("tempdir");
@@ -26,6 +29,10 @@ fn four_movingai_maps_fifty_problems_each_every_algorithm() {
     cmd.current_dir(t.path()).arg("batch");
     for s in SCEN {
         cmd.arg("--scen").arg(dir.join(s));
+    }
+    let algos = ["polyline-bug", "arc-bug"];
+    for a in algos {
+        cmd.args(["--algo", a]);
     }
     cmd.args(["--limit", "50", "--jobs", "2", "--csv", "ci.csv"]);
     let out = assert_ok(&cmd.output().expect("bugsim starts"));
@@ -36,12 +43,6 @@ fn four_movingai_maps_fifty_problems_each_every_algorithm() {
         .skip(1)
         .map(|l| l.split(',').map(str::to_string).collect())
         .collect();
-    let algos: Vec<&str> = bug_core::params::AlgorithmKind::ALL
-        .iter()
-        .map(|k| k.name())
-        .filter(|n| *n != "go-to-goal")
-        .collect();
-    assert!(algos.len() >= 2, "polyline and arc Bug both run: {algos:?}");
     assert_eq!(rows.len(), 4 * 50 * algos.len());
     // Independent expectations from the .scen files: start, goal, optimum.
     let mut problems = HashMap::new();
