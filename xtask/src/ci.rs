@@ -67,6 +67,13 @@ fn steps() -> Vec<Step> {
             ],
         ),
         step("tests", "cargo", &["test", "--workspace"]),
+        // Every fuzz target, 20 000 seeded inputs each, in the dev profile the
+        // tests just built (docs/fuzzing.md; `cargo xtask fuzz` runs long).
+        step(
+            "short fuzz (every parser)",
+            "cargo",
+            &["run", "-p", "bug-fuzz", "--", "--runs", "20000"],
+        ),
         Step {
             name: "docs of bug-core",
             program: "cargo",

@@ -2,6 +2,7 @@
 
 mod ci;
 mod e2e;
+mod fuzz;
 mod maps;
 mod serve;
 mod web;
@@ -33,7 +34,8 @@ fn run() -> Result<()> {
         Some("web") => web::run(&args),
         Some("serve") => serve::run(&args),
         Some("e2e") => e2e::run(&args),
-        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e)"),
-        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e)"),
+        Some("fuzz") => fuzz::run(&args),
+        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
     }
 }
