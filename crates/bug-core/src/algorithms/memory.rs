@@ -65,9 +65,11 @@ impl PointMemory {
     fn crowded(&self, p: Point, spacing: f64) -> bool {
         let (cx, cy) = self.key(p);
         let k = libm::ceil(spacing / self.cell) as i64;
-        (cx - k..=cx + k).any(|x| {
+        // Saturating: a point far out (a HIL pose of 1.8e19) has its key cast
+        // to i64::MAX, and the cells beyond it do not exist anyway.
+        (cx.saturating_sub(k)..=cx.saturating_add(k)).any(|x| {
             self.cells
-                .range((x, cy - k)..=(x, cy + k))
+                .range((x, cy.saturating_sub(k))..=(x, cy.saturating_add(k)))
                 .any(|(_, &m)| distance(m, p) < spacing)
         })
     }
@@ -131,6 +133,18 @@ impl PointMemory {
 mod tests {
     use super::*;
     use alloc::vec::Vec;
+
+    /// Found by the `hil_protocol` fuzz target: a scan at pose
+    /// [18446744073709551615, 0, 0] overflowed the cell range in debug builds
+    /// (and wrapped in release).
+    #[test]
+    fn a_point_at_x_18446744073709551615_is_kept_without_overflow() {
+        let mut m = PointMemory::spaced(1.0);
+        m.offer(Point::new(18_446_744_073_709_551_615.0, 0.0));
+        m.offer(Point::new(18_446_744_073_709_551_615.0, 0.25)); // same far cell row, too close
+        m.offer(Point::new(-18_446_744_073_709_551_615.0, 0.0));
+        assert_eq!(m.len(), 2);
+    }
 
     #[test]
     fn one_point_per_cell_the_first_offered() {
