@@ -5,7 +5,7 @@
 //! name) and [`mutate::Mutator`] (the seeded mutator of the stable runner).
 //! Two engines drive the same functions: libFuzzer through cargo-fuzz for the
 //! long runs (`libfuzzer/`, `cargo xtask fuzz`), and this crate's binary for
-//! CI's short, deterministic run (`cargo run -p bug-fuzz -- --runs 20000`).
+//! CI's short, deterministic run (`cargo test --workspace --test short_fuzz -- --runs 10000`).
 //! Seed inputs live in `fuzz/corpus/<name>/`.
 
 extern crate alloc;

@@ -7,7 +7,7 @@
 //! Arguments: `[--target T]... [--runs N] [--seed S] [--slow SECS]`. Two
 //! doors lead here: the `bug-fuzz` binary (`cargo run -p bug-fuzz --`) and
 //! the test target `short_fuzz`, which CI runs as
-//! `cargo test --workspace --test short_fuzz -- --runs 20000` so that it
+//! `cargo test --workspace --test short_fuzz -- --runs 10000` so that it
 //! reuses every dependency the tests step built (a `cargo run -p` resolves
 //! features for bug-fuzz alone and would rebuild most of the tree).
 

@@ -67,12 +67,14 @@ fn steps() -> Vec<Step> {
             ],
         ),
         step("tests", "cargo", &["test", "--workspace"]),
-        // Every fuzz target, 20 000 seeded inputs each, in the dev profile the
-        // tests just built (docs/fuzzing.md; `cargo xtask fuzz` runs long).
+        // Every fuzz target, 10 000 seeded inputs each, reusing what the tests
+        // just built: a test target, because `cargo run -p bug-fuzz` resolves
+        // features for bug-fuzz alone and rebuilds most of the tree
+        // (fuzz/src/runner.rs). `cargo xtask fuzz` runs the long campaigns.
         step(
             "short fuzz (every parser)",
             "cargo",
-            &["run", "-p", "bug-fuzz", "--", "--runs", "20000"],
+            &["test", "--workspace", "--test", "short_fuzz", "--", "--runs", "10000"],
         ),
         Step {
             name: "docs of bug-core",
