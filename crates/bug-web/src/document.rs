@@ -320,6 +320,24 @@ mod tests {
         d.scenario().validate().expect("default scenario runs");
     }
 
+    /// Found by the `web_scenario` fuzz target: a cell size written with 21
+    /// digits parsed one ULP away from what its own save wrote, so the
+    /// scenario did not read back the same (serde_json's fast float path).
+    #[test]
+    fn cell_size_2_18446744073709551615_reads_back_bit_for_bit() {
+        let mut file = Document::default().to_file();
+        file.map.cell_size = 1.0;
+        let text = serde_json::to_string(&file)
+            .expect("json")
+            .replace("\"cell_size\":1.0", "\"cell_size\":2.18446744073709551615");
+        let d = Document::from_json(&text).expect("reads");
+        // The nearest double, as Python's correctly rounded float() gives it.
+        assert_eq!(d.map.cell_size(), 2.1844674407370954);
+        let again = Document::from_json(&d.to_json()).expect("reads back");
+        assert_eq!(again.map.cell_size().to_bits(), d.map.cell_size().to_bits());
+        assert_eq!(again, d);
+    }
+
     #[test]
     fn json_round_trip_keeps_everything() {
         let mut d = Document::default();
