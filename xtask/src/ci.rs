@@ -67,6 +67,15 @@ fn steps() -> Vec<Step> {
             ],
         ),
         step("tests", "cargo", &["test", "--workspace"]),
+        // Every fuzz target, 10 000 seeded inputs each, reusing what the tests
+        // just built: a test target, because `cargo run -p bug-fuzz` resolves
+        // features for bug-fuzz alone and rebuilds most of the tree
+        // (fuzz/src/runner.rs). `cargo xtask fuzz` runs the long campaigns.
+        step(
+            "short fuzz (every parser)",
+            "cargo",
+            &["test", "--workspace", "--test", "short_fuzz", "--", "--runs", "10000"],
+        ),
         Step {
             name: "docs of bug-core",
             program: "cargo",
