@@ -26,6 +26,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::io::{find_scen_map, load_scen};
+use bug_core::number::Short;
+use bug_core::params::Range;
 use bug_core::prelude::*;
 use bug_core::reach::ReachReport;
 use clap::Args;
@@ -152,13 +154,30 @@ fn toml_problems(path: &Path, args: &BatchArgs, params: &Params, cache: &mut Map
             None => args.scale,
         };
         let map_path = dir.join(&s.map);
-        let map = cache.get(&map_path, scale, params)?;
+        let map = cache
+            .get(&map_path, scale, params)
+            .with_context(|| format!("{}: scenario {id}: map", path.display()))?;
         let start = Pose::new(s.start[0], s.start[1], s.start[2].to_radians());
         let goal = match (s.goal, s.walk) {
             (Some([x, y]), None) => Point::new(x, y),
-            (None, Some(w)) => start.position() + start.forward() * w,
+            (None, Some(w)) => {
+                // As strict as `run --walk`: the walk is a walk_distance.
+                Range::Positive
+                    .check("walk", w)
+                    .map_err(|e| anyhow!("{}: scenario {id}: {e}", path.display()))?;
+                start.position() + start.forward() * w
+            }
             _ => bail!("{}: scenario {id}: give exactly one of goal and walk", path.display()),
         };
+        if let Some(o) = s.optimal
+            && !(o.is_finite() && o >= 0.0)
+        {
+            bail!(
+                "{}: scenario {id}: optimal = {} must be a non-negative number",
+                path.display(),
+                Short(o)
+            );
+        }
         out.push(Problem {
             id,
             map,

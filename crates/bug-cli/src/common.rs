@@ -4,7 +4,10 @@
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow, bail};
+use bug_core::number::MAX_LENGTH;
+use bug_core::params::{ParamError, param_spec};
 use bug_core::prelude::*;
+use serde::Deserialize as _;
 
 /// Loads a map file by extension (see `bug_core::io::load_map_file`).
 pub fn load_map(path: &Path) -> Result<OccupancyGrid> {
@@ -32,8 +35,8 @@ impl core::str::FromStr for Scale {
             "auto" => Ok(Scale::Auto),
             "native" => Ok(Scale::Native),
             _ => match s.parse::<f64>() {
-                Ok(v) if v.is_finite() && v > 0.0 => Ok(Scale::Factor(v)),
-                _ => Err(format!("'{s}' is not auto, native or a positive number")),
+                Ok(v) if v > 0.0 && v <= MAX_LENGTH => Ok(Scale::Factor(v)),
+                _ => Err(format!("'{s}' is not auto, native or a number in (0, 1e6]")),
             },
         }
     }
@@ -94,7 +97,14 @@ pub fn load_params(file: Option<&Path>, sets: &[String]) -> Result<Params> {
     let mut params = match file {
         Some(path) => {
             let text = std::fs::read_to_string(path).with_context(|| format!("{}", path.display()))?;
-            toml::from_str::<Params>(&text).map_err(|e| anyhow!("{}: {}", path.display(), one_line(&e.to_string())))?
+            let table: toml::Table =
+                toml::from_str(&text).map_err(|e| anyhow!("{}: {}", path.display(), one_line(&e.to_string())))?;
+            // serde's unknown-field message lists all 28 keys; name the
+            // nearest one instead.
+            if let Some(key) = table.keys().find(|k| param_spec(k).is_none()) {
+                bail!("{}: {}", path.display(), ParamError::UnknownName(key.clone()));
+            }
+            Params::deserialize(table).map_err(|e| anyhow!("{}: {}", path.display(), one_line(&e.to_string())))?
         }
         None => Params::default(),
     };

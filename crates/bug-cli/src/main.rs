@@ -22,7 +22,8 @@ mod svg;
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
+use clap::error::ErrorKind;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 
 /// Bug-family obstacle avoidance for vehicles with a limited field of view
 /// (after patent CN 104020674 A).
@@ -83,9 +84,57 @@ fn usage_error_line(rendered: &str) -> String {
     line
 }
 
+/// The command tree with negative numbers taken as values everywhere, so
+/// `--walk -1` reaches the flag's own check (which names it) instead of
+/// clap's "unexpected argument '-1'".
+fn command_taking_negative_numbers(cmd: clap::Command) -> clap::Command {
+    let names: Vec<String> = cmd.get_subcommands().map(|c| c.get_name().to_string()).collect();
+    names.iter().fold(cmd.allow_negative_numbers(true), |cmd, name| {
+        cmd.mut_subcommand(name, command_taking_negative_numbers)
+    })
+}
+
+/// The one line for a command given without its subcommand (`bugsim`,
+/// `bugsim map`): which command lacks one, and the names it takes.
+fn missing_subcommand_line(cmd: &clap::Command) -> String {
+    let words: Vec<String> = std::env::args().skip(1).filter(|a| !a.starts_with('-')).collect();
+    let mut at = cmd;
+    let mut path = vec![cmd.get_name().to_string()];
+    for w in &words {
+        match at.find_subcommand(w) {
+            Some(sub) => {
+                at = sub;
+                path.push(w.clone());
+            }
+            None => break,
+        }
+    }
+    let names: Vec<&str> = at
+        .get_subcommands()
+        .map(clap::Command::get_name)
+        .filter(|n| *n != "help")
+        .collect();
+    format!(
+        "bugsim: `{}` needs a subcommand: one of {} (try --help)",
+        path.join(" "),
+        names.join(", ")
+    )
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cmd = command_taking_negative_numbers(Cli::command());
+    let parsed = cmd.clone().try_get_matches().and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
+        Err(e)
+            if matches!(
+                e.kind(),
+                ErrorKind::MissingSubcommand | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) =>
+        {
+            eprintln!("{}", missing_subcommand_line(&cmd));
+            return ExitCode::from(2);
+        }
         Err(e) => {
             // Help and version go to stdout with success; a usage error is
             // one line on stderr, exit 2.

@@ -13,6 +13,7 @@ use std::sync::OnceLock;
 
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::collision::body_polygon;
+use bug_core::number::Short;
 use bug_core::prelude::*;
 use clap::Args;
 use image::codecs::gif::{GifEncoder, Repeat};
@@ -21,6 +22,11 @@ use resvg::{tiny_skia, usvg};
 
 use crate::output::{check_outputs, write_atomic};
 use crate::svg::{SvgOptions, default_zoom, frame_to_svg};
+
+/// The most pixels a PNG or GIF frame may have: 8192 × 8192, the largest
+/// map at zoom 1 (256 MiB as RGBA). A larger zoom would ask for gigabytes
+/// and end in an allocation failure.
+const MAX_PIXELS: f64 = 8192.0 * 8192.0;
 
 /// Picture outputs, shared by `run` and `render`.
 #[derive(Debug, Clone, Default, Args)]
@@ -52,11 +58,22 @@ impl PictureArgs {
     }
 
     fn zoom_for(&self, map: &OccupancyGrid) -> Result<f64> {
-        match self.zoom {
-            None => Ok(default_zoom(map)),
-            Some(z) if z.is_finite() && z > 0.0 && z <= 64.0 => Ok(z),
-            Some(z) => bail!("--zoom {z}: must lie in (0, 64]"),
+        let zoom = match self.zoom {
+            None => default_zoom(map),
+            Some(z) if z.is_finite() && z > 0.0 && z <= 64.0 => z,
+            Some(z) => bail!("--zoom {}: must lie in (0, 64]", Short(z)),
+        };
+        let (w, h) = (f64::from(map.width()) * zoom, f64::from(map.height()) * zoom);
+        if (self.png.is_some() || self.gif.is_some()) && w * h > MAX_PIXELS {
+            // The largest zoom that fits, rounded down to a hundredth.
+            let fits = (MAX_PIXELS / (f64::from(map.width()) * f64::from(map.height()))).sqrt();
+            bail!(
+                "--zoom {zoom}: a {w:.0} x {h:.0} picture is more than the limit of {MAX_PIXELS} pixels \
+                 (at most --zoom {:.2} for this map)",
+                (fits * 100.0).floor() / 100.0
+            );
         }
+        Ok(zoom)
     }
 }
 

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::io::{ScanLog, load_scan_log};
 use bug_core::mapping::{BeamFan, Bounds, CellCounts, CellState, LogOddsGrid, LogOddsParams};
+use bug_core::number::{MAX_LENGTH, Short};
 use clap::{Args, ValueEnum};
 use image::{GrayImage, Luma};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -88,10 +89,10 @@ pub fn execute(a: &FromScansArgs) -> Result<()> {
 }
 
 fn check(a: &FromScansArgs) -> Result<()> {
-    if !(a.resolution.is_finite() && a.resolution > 0.0) {
+    if !(a.resolution > 0.0 && a.resolution <= MAX_LENGTH) {
         bail!(
-            "--resolution {}: must be a positive number of world units per cell",
-            a.resolution
+            "--resolution {}: must be a number of world units per cell in (0, 1e6]",
+            Short(a.resolution)
         );
     }
     if !(a.k.is_finite() && a.k > 0.0) {

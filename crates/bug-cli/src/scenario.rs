@@ -14,6 +14,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow, bail};
 use bug_core::io::{ScenEntry, find_scen_map, load_scen};
+use bug_core::number::Short;
 use bug_core::prelude::*;
 use bug_core::reach::{ReachReport, reach_within};
 use clap::Args;
@@ -71,6 +72,15 @@ impl ScenarioArgs {
             bail!("--trace-every 0: must be at least 1");
         }
         params.trace_every = trace_every;
+        if self.scen.is_none() {
+            // clap's `requires` does not fire when --map and --start satisfy
+            // the other branch, so a stray --index would be ignored.
+            for (flag, given) in [("--index", self.index.is_some()), ("--maps", self.maps.is_some())] {
+                if given {
+                    bail!("{flag} needs --scen (it picks a problem of a .scen file)");
+                }
+            }
+        }
         if let (Some(scen), Some(index)) = (&self.scen, self.index) {
             let dirs: Vec<PathBuf> = self.maps.iter().cloned().collect();
             let problem = scen_problem(scen, index, &dirs, self.scale, &params)?;
@@ -82,22 +92,39 @@ impl ScenarioArgs {
             bail!("give --map and --start, or --scen and --index");
         };
         let map = load_map_scaled(map_path, self.scale, &params)?;
+        let hint = scale_hint(self.scale, &map);
         let start = parse_pose("--start", start)?;
         let scenario = match (&self.goal, self.walk) {
             (Some(g), None) => Scenario::new(map, start, parse_point("--goal", g)?, params, algorithm),
             (None, Some(w)) => {
                 params.walk_distance = w;
-                params.validate().map_err(|e| anyhow!("invalid parameter: {e}"))?;
-                Scenario::with_walk(map, start, params, algorithm).map_err(|e| anyhow!("{e}"))?
+                params.validate().map_err(|e| anyhow!("--walk: {e}"))?;
+                Scenario::with_walk(map, start, params, algorithm).map_err(|e| anyhow!("{e}{hint}"))?
             }
             (None, None) => {
                 let walk = params.walk_distance;
-                Scenario::with_walk(map, start, params, algorithm).map_err(|e| anyhow!("{e} (walk {walk})"))?
+                Scenario::with_walk(map, start, params, algorithm)
+                    .map_err(|e| anyhow!("{e} (walk {}){hint}", Short(walk)))?
             }
             (Some(_), Some(_)) => bail!("give either --goal or --walk, not both"),
         };
-        scenario.validate().map_err(|e| anyhow!("{e}"))?;
+        scenario.validate().map_err(|e| anyhow!("{e}{hint}"))?;
         Ok((scenario, file_name(map_path)))
+    }
+}
+
+/// With a `--scale` number, what it made of the map (` (at --scale 1e-300
+/// the map spans 6.4e-298 x 4e-298 world units)`), so a start or goal that
+/// falls off a shrunken map says why; empty otherwise.
+fn scale_hint(scale: Option<Scale>, map: &OccupancyGrid) -> String {
+    match scale {
+        Some(Scale::Factor(v)) => format!(
+            " (at --scale {} the map spans {} x {} world units)",
+            Short(v),
+            Short(map.world_width()),
+            Short(map.world_height())
+        ),
+        _ => String::new(),
     }
 }
 

@@ -132,13 +132,21 @@ pub fn body_clearance(pose: &Pose, body: &Body, map: &OccupancyGrid, cap: f64) -
     let cell = Cuboid::new(Vector::new(s / 2.0, s / 2.0));
     let iso = pose.isometry();
     let (c0, r0, c1, r1) = candidate_cells(pose, body, map, cap + s);
+    let (width, height) = (i64::from(map.width()), i64::from(map.height()));
+    // Everything outside the grid is obstacle. For a body inside the map,
+    // the ring of cells just outside it lies nearer than any cell beyond;
+    // a body reaching outside overlaps an outside cell within its own box.
+    // So the grid, that ring and the body's box hold the nearest obstacle,
+    // and a huge cap (sensor range) costs no more than the map's size.
+    let (b0, rb0, b1, rb1) = candidate_cells(pose, body, map, s);
+    let (c0, r0) = (c0.max(b0.min(-1)), r0.max(rb0.min(-1)));
+    let (c1, r1) = (c1.min(b1.max(width)), r1.min(rb1.max(height)));
     let (sin, cos) = (libm::sin(pose.theta), libm::cos(pose.theta));
     let (hl, hw) = (body.length / 2.0, body.width / 2.0);
     // The cell square's half-extent along either body axis.
     let cell_reach = s / 2.0 * (libm::fabs(cos) + libm::fabs(sin));
     // parry's cuboid distance is exact to a few ulps of these magnitudes.
     let rounding = 1e-9 * (1.0 + cap.abs() + s + body.half_diagonal() + pose.x.abs() + pose.y.abs());
-    let (width, height) = (i64::from(map.width()), i64::from(map.height()));
     let (occupied, centre_distance) = (map.cells(), map.distances());
     let mut best = cap;
     for row in r0..=r1 {

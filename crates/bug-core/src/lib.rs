@@ -32,6 +32,7 @@
 //! - [`reach`] — can this body reach T at all, and its shortest path (EDT + A*).
 //! - [`grid_bug2`] — the Robotics Toolbox's grid Bug2, a point robot cell to cell.
 //! - [`io`] (feature `std`) — map files: pictures, Moving AI, ROS, scan logs.
+//! - [`number`] — bounds on outside numbers, and printing them short.
 //! - [`prelude`] — the types most users need, in one `use`.
 //!
 //! Frames: world X right, Y up, heading θ from +X in (−π, π]; image row 0
@@ -72,6 +73,7 @@ pub mod io;
 pub mod map;
 pub mod mapping;
 pub mod maxrange;
+pub mod number;
 pub mod online;
 pub mod params;
 pub mod reach;

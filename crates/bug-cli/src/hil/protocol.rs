@@ -13,6 +13,7 @@ use alloc::sync::Arc;
 
 use bug_core::drive::{DriveLimits, drive};
 use bug_core::geom::distance;
+use bug_core::number::{MAX_WORLD_EXTENT, Short};
 use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -223,7 +224,7 @@ impl Session {
             ));
         }
         let k = self.config.scale;
-        let goal = Point::new(finite("goal x", h.goal[0])? * k, finite("goal y", h.goal[1])? * k);
+        let goal = Point::new(scaled("goal x", h.goal[0], k)?, scaled("goal y", h.goal[1], k)?);
         let start = h.start.map(|s| pose(s, k)).transpose()?;
         let p = &self.config.params;
         self.episode = Some(Episode {
@@ -383,11 +384,28 @@ fn finite(what: &str, v: f64) -> Result<f64, String> {
     }
 }
 
+/// A client coordinate in parameter units (times `k`), checked after the
+/// scaling: a finite coordinate can leave the world (or overflow) once
+/// multiplied, and would then come back as `null` in the replies.
+fn scaled(what: &str, v: f64, k: f64) -> Result<f64, String> {
+    let world = finite(what, v)? * k;
+    if world.abs() <= MAX_WORLD_EXTENT {
+        Ok(world)
+    } else {
+        Err(format!(
+            "{what} = {} is beyond {} world units at --scale {}",
+            Short(v),
+            Short(MAX_WORLD_EXTENT),
+            Short(k)
+        ))
+    }
+}
+
 /// A client pose [x, y, θ] in parameter units (x and y times `k`).
 fn pose(p: [f64; 3], k: f64) -> Result<Pose, String> {
     Ok(Pose::new(
-        finite("pose x", p[0])? * k,
-        finite("pose y", p[1])? * k,
+        scaled("pose x", p[0], k)?,
+        scaled("pose y", p[1], k)?,
         finite("pose theta", p[2])?,
     ))
 }

@@ -270,6 +270,20 @@ fn stdio_speaks_the_same_protocol_and_ends_at_eof() {
 }
 
 #[test]
+fn a_goal_that_leaves_the_world_once_scaled_is_an_error_not_null() {
+    // 1e307 is finite, but times --scale 40 it is 4e308: infinite.
+    let input = r#"{"type":"hello","version":1,"goal":[1e307,200]}"#.to_string() + "\n";
+    let (out, err, code) = stdio(&["--algo", "polyline-bug", "--scale", "40"], &input);
+    assert_eq!(code, Some(0), "{err}");
+    let reply: Value = serde_json::from_str(out.trim()).expect("one json line");
+    assert_eq!(reply["type"], "error", "{out}");
+    assert_eq!(
+        reply["message"],
+        "line 1: goal x = 1e307 is beyond 1e9 world units at --scale 40"
+    );
+}
+
+#[test]
 fn ten_thousand_random_lines_over_stdio_each_get_an_error() {
     let mut state = 0x2545_f491_4f6c_dd1du64;
     let mut next = || {

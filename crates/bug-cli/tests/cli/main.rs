@@ -6,6 +6,7 @@ extern crate alloc;
 
 mod common;
 
+mod bad_inputs;
 mod batch;
 mod batch_movingai;
 mod batch_reach;

@@ -182,7 +182,7 @@ fn run_errors_are_one_line_each() {
     // Flag values and arguments clap rejects: its message as one line too.
     assert_error(
         &run(&["--algo", "arc-bug", "--scale", "0"]),
-        "'0' is not auto, native or a positive number",
+        "'0' is not auto, native or a number in (0, 1e6]",
     );
     assert_error(
         &run_in(t.path(), &["run", "--map", &m]),

@@ -78,6 +78,16 @@ pub enum IoError {
         /// What is wrong.
         message: String,
     },
+    /// A file named inside another (a ROS yaml's `image`) failed.
+    #[error("{path}: {what}: {source}")]
+    Referenced {
+        /// The file that names the other one.
+        path: String,
+        /// What it names (`image`).
+        what: &'static str,
+        /// The failure of the named file, naming it.
+        source: alloc::boxed::Box<IoError>,
+    },
     /// A `.scen` problem names a map that is in none of the searched folders.
     #[error("{path}:{line}: map '{map}' not found (looked in {searched})")]
     MissingMap {

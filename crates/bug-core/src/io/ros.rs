@@ -207,14 +207,17 @@ pub fn load_ros_map_with_meta(yaml: &Path) -> Result<(OccupancyGrid, RosMapMeta)
     let name = yaml.display().to_string();
     let meta = parse_ros_yaml(&read_text(yaml)?, &name)?;
     let image = yaml.parent().unwrap_or_else(|| Path::new("")).join(&meta.image);
-    let (width, height, grey) = read_grey(&image)?;
+    let (width, height, grey) = read_grey(&image).map_err(|e| IoError::Referenced {
+        path: name.clone(),
+        what: "image",
+        source: alloc::boxed::Box::new(e),
+    })?;
     let cells = grey.iter().map(|&v| meta.is_obstacle(v)).collect();
     let origin = Vector::new(meta.origin[0], meta.origin[1]);
-    let grid =
-        OccupancyGrid::from_cells(width, height, meta.resolution, origin, cells).map_err(|source| IoError::Map {
-            path: image.display().to_string(),
-            source,
-        })?;
+    // The resolution and origin are the yaml's, so a map they put out of
+    // bounds is the yaml's fault.
+    let grid = OccupancyGrid::from_cells(width, height, meta.resolution, origin, cells)
+        .map_err(|source| IoError::Map { path: name, source })?;
     Ok((grid, meta))
 }
 

@@ -24,6 +24,7 @@ use alloc::vec;
 use alloc::vec::Vec;
 
 use crate::geom::{Point, Vector};
+use crate::number::{MAX_WORLD_EXTENT, Short};
 
 /// Errors building or editing a map.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -39,6 +40,22 @@ pub enum MapError {
     /// The cell size is not a positive finite number.
     #[error("cell size {0} is invalid (must be positive and finite)")]
     BadCellSize(f64),
+    /// The map's corners lie farther than
+    /// [`MAX_WORLD_EXTENT`](crate::number::MAX_WORLD_EXTENT) from the world
+    /// origin (a huge cell size or origin), where squared distances
+    /// overflow.
+    #[error(
+        "cell size {} with origin ({}, {}) puts the map beyond {} world units",
+        Short(*cell_size), Short(*origin_x), Short(*origin_y), Short(MAX_WORLD_EXTENT)
+    )]
+    BeyondWorld {
+        /// The cell size.
+        cell_size: f64,
+        /// The origin's x.
+        origin_x: f64,
+        /// The origin's y.
+        origin_y: f64,
+    },
     /// The cell vector does not hold width × height cells.
     #[error("map data holds {got} cells, expected {expected}")]
     BadData {
@@ -110,6 +127,15 @@ impl OccupancyGrid {
         let n = cell_count(width, height)?;
         if !(cell_size.is_finite() && cell_size > 0.0) {
             return Err(MapError::BadCellSize(cell_size));
+        }
+        let far = |v: f64| !(v.abs() <= MAX_WORLD_EXTENT);
+        let (right, top) = (f64::from(width) * cell_size, f64::from(height) * cell_size);
+        if far(origin.x) || far(origin.y) || far(origin.x + right) || far(origin.y + top) {
+            return Err(MapError::BeyondWorld {
+                cell_size,
+                origin_x: origin.x,
+                origin_y: origin.y,
+            });
         }
         if occupied.len() != n {
             return Err(MapError::BadData {
@@ -227,6 +253,15 @@ mod tests {
             OccupancyGrid::new(3, 3, f64::NAN, Vector::zeros()),
             Err(MapError::BadCellSize(_))
         ));
+        assert!(matches!(
+            OccupancyGrid::new(640, 400, 1e308, Vector::zeros()),
+            Err(MapError::BeyondWorld { .. })
+        ));
+        let e = OccupancyGrid::new(4, 4, 1.0, Vector::new(f64::NAN, 0.0)).expect_err("NaN origin");
+        assert_eq!(
+            alloc::string::ToString::to_string(&e),
+            "cell size 1 with origin (NaN, 0) puts the map beyond 1e9 world units"
+        );
         assert!(matches!(
             OccupancyGrid::from_text(&["..", "."]),
             Err(MapError::RaggedText { row: 1, .. })

@@ -1,15 +1,17 @@
 //! [`ParamError`]: why a parameter set or a scenario cannot run.
 
 use alloc::string::String;
+use alloc::vec::Vec;
 use core::fmt;
 
 use super::PARAM_NAMES;
+use crate::number::Short;
 
 /// A parameter or scenario that cannot run, naming the field and value.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParamError {
     /// A value is NaN or infinite.
-    #[error("{field} = {value} is not a finite number")]
+    #[error("{field} = {} is not a finite number", Short(*value))]
     NotFinite {
         /// Parameter name.
         field: &'static str,
@@ -17,7 +19,7 @@ pub enum ParamError {
         value: f64,
     },
     /// A value is outside its allowed range.
-    #[error("{field} = {value} is out of range: {rule}")]
+    #[error("{field} = {} is out of range: {rule}", Short(*value))]
     OutOfRange {
         /// Parameter name.
         field: &'static str,
@@ -27,7 +29,7 @@ pub enum ParamError {
         rule: &'static str,
     },
     /// Two antenna sizes are not nested as the patent requires.
-    #[error("antennae not nested: {inner} = {inner_value} must be less than {outer} = {outer_value}")]
+    #[error("antennae not nested: {inner} = {} must be less than {outer} = {}", Short(*inner_value), Short(*outer_value))]
     NotNested {
         /// The parameter that must be smaller.
         inner: &'static str,
@@ -38,8 +40,9 @@ pub enum ParamError {
         /// Its value.
         outer_value: f64,
     },
-    /// `--set` named no parameter; the message lists every known key.
-    #[error("unknown parameter '{0}' (known: {known})", known = KnownKeys)]
+    /// `--set` or a parameter file named no parameter; the message names
+    /// the nearest key (see [`nearest_key`]).
+    #[error("unknown parameter '{0}' ({hint})", hint = NearestKeyHint(.0))]
     UnknownName(String),
     /// `--set` gave a value that does not parse.
     #[error("parameter {field}: '{text}' is not a valid {kind}")]
@@ -74,7 +77,7 @@ pub enum ParamError {
         field: &'static str,
     },
     /// The goal placed by walk distance falls outside the map.
-    #[error("walk_distance = {value} leaves the map: the goal ({x:.2}, {y:.2}) is outside it")]
+    #[error("walk_distance = {} leaves the map: the goal ({x:.2}, {y:.2}) is outside it", Short(*value))]
     WalkLeavesMap {
         /// The walk distance.
         value: f64,
@@ -85,14 +88,47 @@ pub enum ParamError {
     },
 }
 
-/// Every key of the table, comma separated, written straight into the
-/// message (no allocation).
-struct KnownKeys;
+/// "did you mean 'KEY'?" for the nearest key, or where the keys are
+/// listed when none is near: one short line instead of all 28 keys.
+struct NearestKeyHint<'a>(&'a str);
 
-impl fmt::Display for KnownKeys {
+impl fmt::Display for NearestKeyHint<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write_list(f, PARAM_NAMES.iter().copied())
+        match nearest_key(self.0) {
+            Some(key) => write!(f, "did you mean '{key}'?"),
+            None => f.write_str("the keys are listed in docs/cli.md"),
+        }
     }
+}
+
+/// The key of the parameter table nearest to `name` by edit distance
+/// (case-insensitive), if it is near enough to be a slip: at most a third
+/// of the name's length, and at least 2, edits away.
+pub fn nearest_key(name: &str) -> Option<&'static str> {
+    let name = name.to_ascii_lowercase();
+    let limit = (name.chars().count() / 3).max(2);
+    PARAM_NAMES
+        .iter()
+        .map(|&key| (edit_distance(&name, key), key))
+        .filter(|&(d, _)| d <= limit)
+        .min_by_key(|&(d, _)| d)
+        .map(|(_, key)| key)
+}
+
+/// Levenshtein distance between two short strings, by characters.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diagonal = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let above = row[j + 1];
+            row[j + 1] = (above + 1).min(row[j] + 1).min(diagonal + usize::from(ca != cb));
+            diagonal = above;
+        }
+    }
+    row[b.len()]
 }
 
 /// Writes `items` separated by ", " (the "known: ..." lists of the

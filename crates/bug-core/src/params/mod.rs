@@ -19,7 +19,7 @@ mod tests;
 use alloc::string::ToString;
 use core::f64::consts::PI;
 
-pub use error::ParamError;
+pub use error::{ParamError, nearest_key};
 pub use scenario::{AlgorithmKind, Scenario, UnknownAlgorithm};
 pub use spec::{ParamGroup, ParamSpec, Range};
 pub use table::{PARAM_NAMES, PARAM_TABLE, param_spec};
@@ -45,7 +45,9 @@ use crate::collision::Body;
 /// assert_eq!(e.to_string(), "car_width = -3 is out of range: must be greater than 0");
 ///
 /// let e = p.set("warp", "9").unwrap_err();
-/// assert!(e.to_string().starts_with("unknown parameter 'warp' (known: walk_distance, car_length,"));
+/// assert_eq!(e.to_string(), "unknown parameter 'warp' (the keys are listed in docs/cli.md)");
+/// let e = p.set("car_lenght", "9").unwrap_err();
+/// assert_eq!(e.to_string(), "unknown parameter 'car_lenght' (did you mean 'car_length'?)");
 ///
 /// let spec = param_spec("fov_deg").unwrap();
 /// assert_eq!((spec.label, spec.unit, spec.range_text().as_str()), ("Field of view", "°", "(0, 360]"));

@@ -4,6 +4,7 @@
 use alloc::string::{String, ToString};
 
 use super::{ParamError, Params};
+use crate::number::MAX_LENGTH;
 
 /// The group a parameter is shown in (the GUI dialog's sections, the
 /// docs' tables), in display order.
@@ -66,13 +67,16 @@ impl ParamGroup {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Range {
-    /// A finite number greater than 0.
+    /// A number greater than 0, at most [`MAX_LENGTH`] (a size or a
+    /// distance: bounded so its squares and sums stay finite and the work
+    /// it asks for stays bounded).
     Positive,
-    /// A finite number, 0 or more.
+    /// A number from 0 to [`MAX_LENGTH`].
     NonNegative,
     /// An angle in (0, 360] degrees.
     Degrees,
-    /// A number greater than 1 (ρ: radii must grow).
+    /// A number greater than 1 and at most 100 (ρ: radii must grow, and
+    /// ρ⁶⁴ must stay finite).
     AboveOne,
     /// Any whole number.
     Whole,
@@ -86,15 +90,19 @@ pub enum Range {
 /// check this first, so their messages stay those of a plain size.
 const GREATER_THAN_0: &str = "must be greater than 0";
 
+/// The message of a length beyond [`MAX_LENGTH`].
+const AT_MOST_MAX_LENGTH: &str = "must be at most 1e6";
+
 impl Range {
     /// The range in symbols, as the docs and the dialog show it: `> 0`,
     /// `(0, 360]`, `1..=64`.
     pub fn text(self) -> &'static str {
         match self {
-            Range::Positive => "> 0",
-            Range::NonNegative | Range::Whole => ">= 0",
+            Range::Positive => "(0, 1e6]",
+            Range::NonNegative => "[0, 1e6]",
+            Range::Whole => ">= 0",
             Range::Degrees => "(0, 360]",
-            Range::AboveOne => "> 1",
+            Range::AboveOne => "(1, 100]",
             Range::AtLeastOne => ">= 1",
             Range::OneTo64 => "1..=64",
         }
@@ -108,12 +116,15 @@ impl Range {
             return Err(ParamError::NotFinite { field, value });
         }
         let (ok, rule) = match self {
-            Range::Positive => (value > 0.0, GREATER_THAN_0),
-            Range::NonNegative => (value >= 0.0, "must not be negative"),
+            Range::Positive if value <= 0.0 => (false, GREATER_THAN_0),
+            Range::Positive => (value <= MAX_LENGTH, AT_MOST_MAX_LENGTH),
+            Range::NonNegative if value < 0.0 => (false, "must not be negative"),
+            Range::NonNegative => (value <= MAX_LENGTH, AT_MOST_MAX_LENGTH),
             Range::Degrees if value <= 0.0 => (false, GREATER_THAN_0),
             Range::Degrees => (value <= 360.0, "must lie in (0, 360] degrees"),
             Range::AboveOne if value <= 0.0 => (false, GREATER_THAN_0),
-            Range::AboveOne => (value > 1.0, "must be greater than 1"),
+            Range::AboveOne if value <= 1.0 => (false, "must be greater than 1"),
+            Range::AboveOne => (value <= 100.0, "must be at most 100"),
             Range::Whole => (true, ""),
             Range::AtLeastOne => (value >= 1.0, "must be at least 1"),
             Range::OneTo64 => ((1.0..=64.0).contains(&value), "must lie in 1..=64"),

@@ -176,12 +176,50 @@ fn each_row_reaches_the_field_its_key_names() {
 }
 
 #[test]
-fn unknown_key_lists_every_key() {
-    let e = Params::default().set("warp", "1").expect_err("unknown");
+fn unknown_key_names_the_nearest_key_in_one_short_line() {
+    let message = |key| Params::default().set(key, "1").expect_err("unknown").to_string();
     assert_eq!(
-        e.to_string(),
-        format!("unknown parameter 'warp' (known: {})", PARAM_NAMES.join(", "))
+        message("sensor_rnge"),
+        "unknown parameter 'sensor_rnge' (did you mean 'sensor_range'?)"
     );
+    assert_eq!(message("STEP"), "unknown parameter 'STEP' (did you mean 'step'?)");
+    assert_eq!(
+        message("warp"),
+        "unknown parameter 'warp' (the keys are listed in docs/cli.md)"
+    );
+    assert!(message("walk_distanc").len() < 80);
+}
+
+#[test]
+fn huge_finite_values_are_refused_and_printed_short() {
+    for key in [
+        "sensor_range",
+        "tentacle_length",
+        "walk_distance",
+        "car_length",
+        "range_noise",
+    ] {
+        let mut p = Params::default();
+        p.set(key, "1e308").expect("parses");
+        assert_eq!(err(&p), format!("{key} = 1e308 is out of range: must be at most 1e6"));
+    }
+    let mut p = Params::default();
+    p.set("rho", "1e300").expect("parses");
+    assert_eq!(err(&p), "rho = 1e300 is out of range: must be at most 100");
+}
+
+#[test]
+fn tentacle_sampling_is_bounded() {
+    // 1e-308 spacing is within its own range but asks for 10^310 samples.
+    let mut p = Params::default();
+    p.set("tentacle_spacing", "1e-308").expect("parses");
+    assert_eq!(
+        err(&p),
+        "tentacle_spacing = 1e-308 is out of range: must not exceed tentacle_length and give at most 10000 samples"
+    );
+    // A fine sampling within the bound still validates: 120 / 0.0125 = 9600.
+    p.tentacle_spacing = 0.0125;
+    assert!(p.validate().is_ok());
 }
 
 #[test]
@@ -192,7 +230,7 @@ fn whole_numbers_parse_as_such() {
     let e = p.set("tentacles_per_side", "5000000000").expect_err("too large");
     assert_eq!(
         e.to_string(),
-        "tentacles_per_side = 5000000000 is out of range: must lie in 1..=64"
+        "tentacles_per_side = 5e9 is out of range: must lie in 1..=64"
     );
     p.set("tentacles_per_side", "65").expect("parses");
     assert_eq!(err(&p), "tentacles_per_side = 65 is out of range: must lie in 1..=64");
@@ -207,11 +245,12 @@ fn whole_numbers_parse_as_such() {
 #[test]
 fn ranges_read_as_symbols() {
     let text = |key| param_spec(key).expect("known").range_text();
-    assert_eq!(text("car_length"), "> 0");
+    assert_eq!(text("car_length"), "(0, 1e6]");
     assert_eq!(text("fov_deg"), "(0, 360]");
-    assert_eq!(text("rho"), "> 1");
+    assert_eq!(text("rho"), "(1, 100]");
     assert_eq!(text("tentacles_per_side"), "1..=64");
-    assert_eq!(text("range_noise"), ">= 0");
+    assert_eq!(text("range_noise"), "[0, 1e6]");
+    assert_eq!(text("noise_seed"), ">= 0");
     // A bounded range below 0 still says "greater than 0", as a size does.
     let mut p = Params::default();
     p.rho = 0.0;

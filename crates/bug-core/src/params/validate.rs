@@ -33,13 +33,13 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "`tentacle_spacing <= tentacle_length`: at least one sample point along each tentacle",
+        doc: "`tentacle_spacing <= tentacle_length` and `tentacle_length / tentacle_spacing <= 10000`: at least one sample point along each tentacle, at most 10 000",
         check: |p| {
             rule(
                 "tentacle_spacing",
                 p.tentacle_spacing,
-                p.tentacle_spacing <= p.tentacle_length,
-                "must not exceed tentacle_length",
+                p.tentacle_spacing <= p.tentacle_length && p.tentacle_length / p.tentacle_spacing <= 10_000.0,
+                "must not exceed tentacle_length and give at most 10000 samples",
             )
         },
     },
