@@ -94,6 +94,12 @@ pub fn body_collides(pose: &Pose, body: &Body, map: &OccupancyGrid) -> bool {
     let cell = Cuboid::new(Vector::new(s / 2.0, s / 2.0));
     let iso = pose.isometry();
     let (c0, r0, c1, r1) = candidate_cells(pose, body, map, 0.0);
+    let (width, height) = (i64::from(map.width()), i64::from(map.height()));
+    if c0 < -1 || r0 < -1 || c1 > width || r1 > height {
+        // A corner lies more than a whole cell beyond the map's edge: the
+        // body has left the map (and the cells to check could be countless).
+        return true;
+    }
     for row in r0..=r1 {
         for col in c0..=c1 {
             if !map.is_occupied(col, row) {

@@ -48,14 +48,16 @@ macro_rules! grid_frame_accessors {
             let v = (p.y - self.origin.y) / self.cell_size;
             let col = libm::floor(u) as i64;
             let row_from_bottom = libm::floor(v) as i64;
-            (col, i64::from(self.height) - 1 - row_from_bottom)
+            // Saturating: a point far off the map (or a tiny cell size) must not
+            // wrap round to a cell on the other side.
+            (col, (i64::from(self.height) - 1).saturating_sub(row_from_bottom))
         }
 
         /// World centre of cell (col, row).
         pub fn cell_center(&self, col: i64, row: i64) -> $crate::geom::Point {
             $crate::geom::Point::new(
                 self.origin.x + (col as f64 + 0.5) * self.cell_size,
-                self.origin.y + ((i64::from(self.height) - row) as f64 - 0.5) * self.cell_size,
+                self.origin.y + (i64::from(self.height).saturating_sub(row) as f64 - 0.5) * self.cell_size,
             )
         }
     };
