@@ -17,26 +17,30 @@
 //! `optimal_body`.
 
 use core::panic::AssertUnwindSafe;
-use core::sync::atomic::{AtomicUsize, Ordering};
+use core::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::io::IsTerminal;
 use std::panic::catch_unwind;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::OnceLock;
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::io::{find_scen_map, load_scen};
-use bug_core::number::Short;
-use bug_core::params::Range;
 use bug_core::prelude::*;
 use bug_core::reach::ReachReport;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::common::{Scale, file_name, load_params, parse_algorithm, write_text};
+use crate::common::{Scale, load_params, parse_algorithm, write_text};
 use crate::output::check_outputs;
-use crate::results::{Row, summary, to_csv, to_jsonl};
+use crate::results::{COLUMNS, Row, summary, to_jsonl};
 use crate::scenario::{MapCache, Problem, problem_of};
+
+mod resume;
+mod toml_list;
+
+use resume::{Interrupt, Previous};
+use toml_list::toml_problems;
 
 /// Arguments of `bugsim batch`.
 #[derive(Debug, Args)]
@@ -89,6 +93,10 @@ pub struct BatchArgs {
     /// Exit with an error if any run ended in `error`.
     #[arg(long)]
     pub strict: bool,
+    /// Keep the rows already in --csv (an interrupted batch's) and run only
+    /// the missing ones.
+    #[arg(long, requires = "csv", conflicts_with = "jsonl")]
+    pub resume: bool,
 }
 
 /// Indices `k·n/limit` for k < limit: an even sample of `0..n`.
@@ -113,79 +121,6 @@ fn scen_problems(args: &BatchArgs, params: &Params, cache: &mut MapCache) -> Res
             let map = cache.get(&path, args.scale, params)?;
             out.push(problem_of(scen, i, e, &path, map)?);
         }
-    }
-    Ok(out)
-}
-
-/// A scenario of a TOML list.
-#[derive(Debug, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TomlScenario {
-    id: Option<String>,
-    map: PathBuf,
-    start: [f64; 3],
-    goal: Option<[f64; 2]>,
-    walk: Option<f64>,
-    optimal: Option<f64>,
-    scale: Option<String>,
-}
-
-/// A TOML scenario list: `[[scenario]]` tables.
-#[derive(Debug, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct TomlFile {
-    #[serde(default)]
-    scenario: Vec<TomlScenario>,
-}
-
-fn toml_problems(path: &Path, args: &BatchArgs, params: &Params, cache: &mut MapCache) -> Result<Vec<Problem>> {
-    let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
-    let file: TomlFile = toml::from_str(&text)
-        .map_err(|e| anyhow!("{}: {}", path.display(), crate::common::one_line(&e.to_string())))?;
-    let dir = path.parent().unwrap_or_else(|| Path::new(""));
-    let mut out = Vec::new();
-    for (i, s) in file.scenario.iter().enumerate() {
-        let id = s.id.clone().unwrap_or_else(|| format!("{}#{i}", file_name(path)));
-        let scale = match &s.scale {
-            Some(t) => Some(
-                t.parse::<Scale>()
-                    .map_err(|e| anyhow!("{}: scenario {id}: scale {e}", path.display()))?,
-            ),
-            None => args.scale,
-        };
-        let map_path = dir.join(&s.map);
-        let map = cache
-            .get(&map_path, scale, params)
-            .with_context(|| format!("{}: scenario {id}: map", path.display()))?;
-        let start = Pose::new(s.start[0], s.start[1], s.start[2].to_radians());
-        let goal = match (s.goal, s.walk) {
-            (Some([x, y]), None) => Point::new(x, y),
-            (None, Some(w)) => {
-                // As strict as `run --walk`: the walk is a walk_distance.
-                Range::Positive
-                    .check("walk", w)
-                    .map_err(|e| anyhow!("{}: scenario {id}: {e}", path.display()))?;
-                start.position() + start.forward() * w
-            }
-            _ => bail!("{}: scenario {id}: give exactly one of goal and walk", path.display()),
-        };
-        if let Some(o) = s.optimal
-            && !(o.is_finite() && o >= 0.0)
-        {
-            bail!(
-                "{}: scenario {id}: optimal = {} must be a non-negative number",
-                path.display(),
-                Short(o)
-            );
-        }
-        out.push(Problem {
-            id,
-            map,
-            map_name: file_name(&map_path),
-            start,
-            goal,
-            optimal: s.optimal,
-        });
     }
     Ok(out)
 }
@@ -251,20 +186,58 @@ pub fn run_scheduled<T: Send + Sync>(
     problems: &[Problem],
     work: impl Fn(usize) -> T + Sync,
 ) -> Result<Vec<T>> {
+    run_scheduled_until(pool, runs, problems, &AtomicBool::new(false), work)
+        .into_iter()
+        .collect::<Option<_>>()
+        .context("a worker ended without reporting its run")
+}
+
+/// As [`run_scheduled`], but the workers take no new run once `stop` is
+/// set; the runs not done are `None`.
+fn run_scheduled_until<T: Send + Sync>(
+    pool: &rayon::ThreadPool,
+    runs: &[(usize, AlgorithmKind)],
+    problems: &[Problem],
+    stop: &AtomicBool,
+    work: impl Fn(usize) -> T + Sync,
+) -> Vec<Option<T>> {
     let order = schedule(runs, problems);
     let slots: Vec<OnceLock<T>> = runs.iter().map(|_| OnceLock::new()).collect();
     let taken = AtomicUsize::new(0);
     pool.broadcast(|_| {
-        while let Some(&r) = order.get(taken.fetch_add(1, Ordering::Relaxed)) {
+        while !stop.load(Ordering::SeqCst)
+            && let Some(&r) = order.get(taken.fetch_add(1, Ordering::Relaxed))
+        {
             // Each run index is taken once, so its slot is empty.
             let _ = slots[r].set(work(r));
         }
     });
-    slots
-        .into_iter()
-        .map(OnceLock::into_inner)
-        .collect::<Option<_>>()
-        .context("a worker ended without reporting its run")
+    slots.into_iter().map(OnceLock::into_inner).collect()
+}
+
+/// The CSV of a batch: the header, then per run in order its earlier line
+/// (`--resume`) or its new row; runs not done are left out, so the file
+/// holds whole rows only.
+fn merged_csv(
+    runs: &[(usize, AlgorithmKind)],
+    problems: &[Problem],
+    done: &[Option<Option<Row>>],
+    previous: &Previous,
+) -> String {
+    let mut text = String::from(COLUMNS);
+    text.push('\n');
+    for (&(i, k), d) in runs.iter().zip(done) {
+        let line = match d {
+            Some(Some(row)) => Some(row.csv()),
+            Some(None) => previous.line(&problems[i].id, k.name()).map(str::to_string),
+            None => None,
+        };
+        if let Some(line) = line {
+            text.push_str(&line);
+            text.push('\n');
+        }
+    }
+    text
 }
 
 /// Runs one scenario; every failure, even a panic, becomes an `error` row.
@@ -345,21 +318,32 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         .num_threads(jobs)
         .build()
         .context("starting the worker threads")?;
+    let previous = if args.resume {
+        args.csv.as_deref().map(Previous::read).transpose()?.unwrap_or_default()
+    } else {
+        Previous::default()
+    };
+    let interrupt = Interrupt::install()?;
     let t0 = Instant::now();
-    let rows = run_scheduled(&pool, &runs, &problems, |r| {
+    // Per run: `None` not run (interrupted), `Some(None)` kept from the
+    // earlier CSV, `Some(Some(row))` run now.
+    let done = run_scheduled_until(&pool, &runs, &problems, interrupt.flag(), |r| {
         let (i, k) = runs[r];
         let p = &problems[i];
-        let reach = *reaches[i].get_or_init(|| p.reach(&params));
-        let row = run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref());
+        let row = previous.line(&p.id, k.name()).is_none().then(|| {
+            let reach = *reaches[i].get_or_init(|| p.reach(&params));
+            run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref())
+        });
         if let Some(b) = &bar {
             b.inc(1);
         }
         row
-    })?;
+    });
     let wall = t0.elapsed().as_secs_f64();
     if let Some(b) = bar {
         b.finish_and_clear();
     }
+    let rows: Vec<Row> = done.iter().flatten().flatten().cloned().collect();
     for r in rows.iter().filter(|r| r.outcome == "error") {
         eprintln!(
             "bugsim: {} ({}): error: {}",
@@ -369,10 +353,21 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         );
     }
     if let Some(path) = &args.csv {
-        write_text(path, &to_csv(&rows))?;
+        write_text(path, &merged_csv(&runs, &problems, &done, &previous))?;
     }
     if let Some(path) = &args.jsonl {
         write_text(path, &to_jsonl(&rows)?)?;
+    }
+    let finished = done.iter().filter(|d| d.is_some()).count();
+    if interrupt.requested() && finished < runs.len() {
+        let resume = match &args.csv {
+            Some(csv) => format!(
+                "{} holds the finished rows; run the same command with --resume to do the rest",
+                csv.display()
+            ),
+            None => String::from("give --csv FILE to keep the finished rows and --resume to go on"),
+        };
+        bail!("interrupted after {finished} of {} runs; {resume}", runs.len());
     }
     let mut scales: Vec<String> = Vec::new();
     for p in &problems {
@@ -380,6 +375,9 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
         if !scales.contains(&s) {
             scales.push(s);
         }
+    }
+    if args.resume {
+        println!("--resume: {} rows kept from the earlier CSV", previous.len());
     }
     println!(
         "{} runs of {} scenarios in {wall:.2} s on {jobs} thread(s); world units per cell: {}",

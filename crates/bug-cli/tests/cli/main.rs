@@ -8,6 +8,7 @@ mod common;
 
 mod bad_inputs;
 mod batch;
+mod batch_interrupt;
 mod batch_movingai;
 mod batch_reach;
 mod demo_bench;
