@@ -80,9 +80,12 @@ pub fn execute(a: &FromScansArgs) -> Result<()> {
             .map_err(|e| anyhow!("{e}"))?;
         bug_core::io::save_map_file(&map, &a.out).map_err(|e| anyhow!("{e}"))?;
     } else {
+        let format = image::ImageFormat::from_path(&a.out).with_context(|| format!("writing {}", a.out.display()))?;
+        let mut bytes = std::io::Cursor::new(Vec::new());
         fused_image(&grid, unknown_is_obstacle)
-            .save(&a.out)
+            .write_to(&mut bytes, format)
             .with_context(|| format!("writing {}", a.out.display()))?;
+        crate::output::write_atomic(&a.out, &bytes.into_inner())?;
     }
     println!("{}", summary(a, &log, &grid, counts));
     Ok(())

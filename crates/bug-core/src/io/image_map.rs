@@ -98,10 +98,15 @@ pub fn map_to_png_bytes(map: &OccupancyGrid) -> Result<Vec<u8>, IoError> {
 
 /// Saves the map as an image; the format follows the extension.
 pub fn save_image_map(map: &OccupancyGrid, path: &Path) -> Result<(), IoError> {
-    map_to_image(map).save(path).map_err(|e| IoError::File {
+    let failed = |e: image::ImageError| IoError::File {
         path: path.display().to_string(),
         message: e.to_string(),
-    })
+    };
+    let format = image::ImageFormat::from_path(path).map_err(failed)?;
+    let mut bytes = Cursor::new(Vec::new());
+    map_to_image(map).write_to(&mut bytes, format).map_err(failed)?;
+    // Encoded in memory, then written whole (see `write_bytes`).
+    super::write_bytes(path, &bytes.into_inner())
 }
 
 #[cfg(test)]

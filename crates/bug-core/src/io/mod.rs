@@ -117,11 +117,21 @@ fn read_text(path: &Path) -> Result<String, IoError> {
     })
 }
 
-/// Writes a file, naming it on failure.
+/// Writes a file whole or not at all, naming it on failure: the bytes go
+/// to a temporary file beside it, renamed into place once complete, so an
+/// interruption or a full disk never leaves a truncated map that looks whole.
 fn write_bytes(path: &Path, bytes: &[u8]) -> Result<(), IoError> {
-    std::fs::write(path, bytes).map_err(|e| IoError::File {
-        path: path.display().to_string(),
-        message: e.to_string(),
+    let name = path
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    let tmp = path.with_file_name(alloc::format!(".{name}.partial-{}", std::process::id()));
+    let written = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    written.map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        IoError::File {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        }
     })
 }
 

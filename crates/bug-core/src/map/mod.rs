@@ -128,7 +128,7 @@ impl OccupancyGrid {
         if !(cell_size.is_finite() && cell_size > 0.0) {
             return Err(MapError::BadCellSize(cell_size));
         }
-        let far = |v: f64| !(v.abs() <= MAX_WORLD_EXTENT);
+        let far = |v: f64| v.is_nan() || v.abs() > MAX_WORLD_EXTENT;
         let (right, top) = (f64::from(width) * cell_size, f64::from(height) * cell_size);
         if far(origin.x) || far(origin.y) || far(origin.x + right) || far(origin.y + top) {
             return Err(MapError::BeyondWorld {
