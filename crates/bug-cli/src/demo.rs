@@ -1,6 +1,10 @@
-//! `bugsim demo`: every Bug algorithm on the embedded default map with the
-//! patent's defaults; prints the summary and writes SVG, PNG and GIF
-//! pictures of each run into `./bugsim-demo/`.
+//! `bugsim demo`: the patent's two algorithms (or those named with
+//! `--algo`, `all` for every Bug algorithm) on the embedded default map with
+//! the patent's defaults; prints the summary and writes SVG, PNG and GIF
+//! pictures of each run into `./bugsim-demo/`. The classic family is not in
+//! the default set: at the patent's step 0.02 Bug0, Bug1 and DistBug run
+//! into the 2 000 000-step limit on this map (BENCHMARKS.md), which would
+//! make the demo take minutes.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -22,13 +26,25 @@ pub struct DemoArgs {
     /// Folder for the pictures.
     #[arg(long, default_value = "bugsim-demo")]
     pub out: PathBuf,
+    /// Algorithm (repeatable; `all`: every Bug algorithm; default:
+    /// polyline-bug and arc-bug).
+    #[arg(long)]
+    pub algo: Vec<String>,
 }
+
+/// The algorithms `bugsim demo` runs when none is named.
+pub const DEMO_DEFAULT: [&str; 2] = ["polyline-bug", "arc-bug"];
 
 /// Runs `bugsim demo`.
 pub fn execute(args: &DemoArgs) -> Result<()> {
     std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
     let map = default_map()?;
-    let algorithms = chosen_algorithms(&[])?;
+    let named: Vec<String> = if args.algo.is_empty() {
+        DEMO_DEFAULT.iter().map(|n| (*n).to_string()).collect()
+    } else {
+        args.algo.clone()
+    };
+    let algorithms = chosen_algorithms(&named)?;
     let results: Vec<Result<(Report, f64)>> = algorithms
         .par_iter()
         .map(|&kind| {

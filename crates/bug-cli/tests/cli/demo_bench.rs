@@ -1,9 +1,13 @@
-//! `bugsim demo` (no arguments: every Bug algorithm on the embedded default
-//! map, pictures in ./bugsim-demo/) and `bugsim bench --json`.
+//! `bugsim demo` (no arguments: the two patent algorithms on the embedded
+//! default map, pictures in ./bugsim-demo/) and `bugsim bench --json`.
 
 use crate::common::*;
 
 fn bug_algorithms() -> Vec<&'static str> {
+    vec!["polyline-bug", "arc-bug"]
+}
+
+fn every_bug_algorithm() -> Vec<&'static str> {
     bug_core::params::AlgorithmKind::ALL
         .iter()
         .map(|k| k.name())
@@ -12,7 +16,7 @@ fn bug_algorithms() -> Vec<&'static str> {
 }
 
 #[test]
-fn demo_without_arguments_writes_pictures_of_every_algorithm() {
+fn demo_without_arguments_writes_pictures_of_both_patent_algorithms() {
     let t = tempfile::tempdir().expect("tempdir");
     let out = assert_ok(&run_in(t.path(), &["demo"]));
     for name in bug_algorithms() {
@@ -44,7 +48,7 @@ fn bench_json_has_every_figure() {
     assert!(v["batch_jobs"].as_u64().is_some_and(|j| j >= 1), "{v}");
     let runs = v["runs_per_s"].as_object().expect("runs object");
     let steps = v["steps_per_s_by_algorithm"].as_object().expect("steps object");
-    for name in bug_algorithms() {
+    for name in every_bug_algorithm() {
         assert!(
             runs.get(name).and_then(|r| r.as_f64()).is_some_and(|r| r > 0.0),
             "{name}: {v}"
