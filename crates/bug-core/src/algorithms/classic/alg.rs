@@ -177,10 +177,11 @@ mod tests {
         a.start = Some(Point::new(200.0, 0.0));
         a.on_hit(Point::new(100.0, 0.0), 100.0);
         assert!(a.leaves(&at(90.0, 0.0, 0.0), false));
-        // An m-line point at 80 visited: 85 and 80 no longer qualify, 79.9 does.
+        // An m-line point 80.0006 from T visited (0.3 off the line): 85 and
+        // 80.1 no longer qualify, 79.9 does.
         a.observe(&at(80.0, 0.3, 0.0));
         assert!(!a.leaves(&at(85.0, 0.0, 0.0), false));
-        assert!(!a.leaves(&at(80.0, 0.0, 0.0), false));
+        assert!(!a.leaves(&at(80.1, 0.0, 0.0), false));
         assert!(a.leaves(&at(79.9, 0.0, 0.0), false));
         // Off the line, nearer T: neither counted nor a leave.
         a.observe(&at(10.0, 30.0, 0.0));
