@@ -114,16 +114,17 @@ impl<'a> Mutator<'a> {
     /// Replaces one run of digits (with its sign, point and exponent) by a
     /// dictionary token.
     fn swap_number(&mut self, data: &mut Vec<u8>) {
+        // A number starts at a digit that does not continue a token (not
+        // after a digit, letter, '.', '+' or '-': "123.5e7" is one number).
+        let in_token = |b: u8| b.is_ascii_alphanumeric() || b".+-".contains(&b);
         let starts: Vec<usize> = (0..data.len())
-            .filter(|&i| data[i].is_ascii_digit() && (i == 0 || !data[i - 1].is_ascii_digit()))
+            .filter(|&i| data[i].is_ascii_digit() && (i == 0 || !in_token(data[i - 1])))
             .collect();
         if starts.is_empty() {
             return;
         }
         let start = starts[self.rng.below(starts.len())];
-        let end = (start..data.len())
-            .find(|&i| !(data[i].is_ascii_alphanumeric() || b".+-".contains(&data[i])))
-            .unwrap_or(data.len());
+        let end = (start..data.len()).find(|&i| !in_token(data[i])).unwrap_or(data.len());
         let token = self.tokens[self.rng.below(self.tokens.len())];
         data.splice(start..end, token.bytes());
     }
