@@ -41,7 +41,7 @@ pub enum MapError {
     #[error("cell size {0} is invalid (must be positive and finite)")]
     BadCellSize(f64),
     /// The map's corners lie farther than
-    /// [`MAX_WORLD_EXTENT`](crate::number::MAX_WORLD_EXTENT) from the world
+    /// [`MAX_WORLD_EXTENT`] from the world
     /// origin (a huge cell size or origin), where squared distances
     /// overflow.
     #[error(
