@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
+use bug_core::io::{MapCells, load_map_cells};
 use bug_core::prelude::*;
 use clap::{Args, Subcommand};
 
@@ -73,9 +74,9 @@ fn convert(a: &ConvertArgs) -> Result<()> {
 
 /// Sizes of the 4-connected free regions, largest first. (Moving AI's
 /// 8-connected moves without corner cutting connect exactly these.)
-pub fn free_regions(map: &OccupancyGrid) -> Vec<usize> {
-    let (w, h) = (map.width() as usize, map.height() as usize);
-    let cells = map.cells();
+pub fn free_regions(map: &MapCells) -> Vec<usize> {
+    let (w, h) = (map.width as usize, map.height as usize);
+    let cells = &map.cells;
     let mut seen = vec![false; cells.len()];
     let mut sizes = Vec::new();
     let mut stack = Vec::new();
@@ -109,18 +110,19 @@ pub fn free_regions(map: &OccupancyGrid) -> Vec<usize> {
 }
 
 fn info(a: &InfoArgs) -> Result<()> {
-    let map = load_map(&a.file)?;
+    // The cells alone: a summary needs no distance field.
+    let map = load_map_cells(&a.file).map_err(|e| anyhow!("{e}"))?;
     let regions = free_regions(&map);
     let free: usize = regions.iter().sum();
     let largest = regions.first().copied().unwrap_or(0);
     let largest_share = if free == 0 { 0.0 } else { largest as f64 / free as f64 };
     if a.json {
-        let o = map.origin();
+        let o = map.origin;
         let v = serde_json::json!({
             "file": a.file.display().to_string(),
-            "width": map.width(),
-            "height": map.height(),
-            "cell_size": map.cell_size(),
+            "width": map.width,
+            "height": map.height,
+            "cell_size": map.cell_size,
             "origin": [o.x, o.y],
             "free_share": map.free_share(),
             "free_cells": free,
@@ -131,14 +133,14 @@ fn info(a: &InfoArgs) -> Result<()> {
         return Ok(());
     }
     println!("{}", a.file.display());
-    println!("  size         {} x {} cells", map.width(), map.height());
+    println!("  size         {} x {} cells", map.width, map.height);
     println!(
         "  cell size    {} (world {} x {}, origin ({}, {}))",
-        map.cell_size(),
+        map.cell_size,
         map.world_width(),
         map.world_height(),
-        map.origin().x,
-        map.origin().y
+        map.origin.x,
+        map.origin.y
     );
     println!("  free share   {:.2} % ({free} cells)", 100.0 * map.free_share());
     println!(
@@ -165,6 +167,6 @@ mod tests {
         // Right: (3..6, 0), (3, 1), (5, 1), (3, 2), (5, 2), (4..6, 3) = 9,
         // (3, 2) joining through (3, 1); top left 4; bottom left 3. The
         // diagonal touch of (2, 3) and (3, 2) is no connection.
-        assert_eq!(free_regions(&map), vec![9, 4, 3]);
+        assert_eq!(free_regions(&MapCells::from(&map)), vec![9, 4, 3]);
     }
 }

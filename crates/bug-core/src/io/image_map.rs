@@ -9,7 +9,7 @@ use alloc::vec::Vec;
 use std::io::Cursor;
 use std::path::Path;
 
-use image::{GrayImage, ImageReader, Luma};
+use image::{DynamicImage, GrayImage, ImageReader, Luma};
 
 use super::IoError;
 use crate::geom::Vector;
@@ -33,6 +33,18 @@ pub fn load_image_map(path: &Path) -> Result<OccupancyGrid, IoError> {
 
 /// Decodes image bytes as a map; `name` labels errors, `limit` caps each side.
 pub fn load_image_map_bytes(bytes: &[u8], name: &str, limit: u32) -> Result<OccupancyGrid, IoError> {
+    let (width, height, cells) = image_cells_bytes(bytes, name, limit)?;
+    OccupancyGrid::from_cells(width, height, 1.0, Vector::zeros(), cells).map_err(|source| IoError::Map {
+        path: name.to_string(),
+        source,
+    })
+}
+
+/// Decodes image bytes to their size and obstacle flags (row-major from
+/// the top row), without a grid's distance field; `name` labels errors,
+/// `limit` caps each side. Grey and colour pixels are read where they are
+/// decoded; only other layouts (16-bit, float) are converted to RGBA first.
+pub fn image_cells_bytes(bytes: &[u8], name: &str, limit: u32) -> Result<(u32, u32, Vec<bool>), IoError> {
     let bad = |e: &dyn core::fmt::Display| IoError::BadImage {
         path: name.to_string(),
         message: e.to_string(),
@@ -57,22 +69,27 @@ pub fn load_image_map_bytes(bytes: &[u8], name: &str, limit: u32) -> Result<Occu
         .map_err(|e| bad(&e))?
         .decode()
         .map_err(|e| bad(&e))?;
-    let rgba = img.to_rgba8();
-    let cells: Vec<bool> = rgba
-        .pixels()
-        .map(|p| {
-            let [r, g, b, a] = p.0;
-            // Rec. 601 luma on a white background for transparent pixels.
-            let luma = (299 * u32::from(r) + 587 * u32::from(g) + 114 * u32::from(b)) / 1000;
-            let alpha = u32::from(a);
-            let grey = (luma * alpha + 255 * (255 - alpha)) / 255;
-            grey < u32::from(OBSTACLE_THRESHOLD)
-        })
-        .collect();
-    OccupancyGrid::from_cells(width, height, 1.0, Vector::zeros(), cells).map_err(|source| IoError::Map {
-        path: name.to_string(),
-        source,
-    })
+    let cells: Vec<bool> = match &img {
+        DynamicImage::ImageLuma8(g) => g.pixels().map(|p| obstacle([p.0[0]; 3], 255)).collect(),
+        DynamicImage::ImageLumaA8(g) => g.pixels().map(|p| obstacle([p.0[0]; 3], p.0[1])).collect(),
+        DynamicImage::ImageRgb8(c) => c.pixels().map(|p| obstacle(p.0, 255)).collect(),
+        DynamicImage::ImageRgba8(c) => c.pixels().map(|p| obstacle([p.0[0], p.0[1], p.0[2]], p.0[3])).collect(),
+        other => other
+            .to_rgba8()
+            .pixels()
+            .map(|p| obstacle([p.0[0], p.0[1], p.0[2]], p.0[3]))
+            .collect(),
+    };
+    Ok((width, height, cells))
+}
+
+/// Whether a pixel is an obstacle: Rec. 601 luma, on a white background
+/// for transparent pixels, below [`OBSTACLE_THRESHOLD`].
+fn obstacle([r, g, b]: [u8; 3], a: u8) -> bool {
+    let luma = (299 * u32::from(r) + 587 * u32::from(g) + 114 * u32::from(b)) / 1000;
+    let alpha = u32::from(a);
+    let grey = (luma * alpha + 255 * (255 - alpha)) / 255;
+    grey < u32::from(OBSTACLE_THRESHOLD)
 }
 
 /// The map as a greyscale image: obstacle black, free white.

@@ -8,6 +8,7 @@
 //! [`DEFAULT_MAP_PNG`] and [`default_map`] the map the project ships. Every
 //! error is an [`IoError`] naming the file (and the line, for text formats).
 
+mod cells;
 pub mod image_map;
 pub mod movingai;
 pub mod ros;
@@ -16,6 +17,7 @@ pub mod scan;
 use alloc::string::{String, ToString};
 use std::path::Path;
 
+pub use cells::{MapCells, load_map_cells};
 pub use image_map::{
     MAX_IMAGE_SIDE, OBSTACLE_THRESHOLD, load_image_map, load_image_map_bytes, map_to_image, map_to_png_bytes,
     save_image_map,
