@@ -276,3 +276,29 @@ fn scale_converts_client_units_both_ways() {
     assert_eq!(b["speed"].as_f64(), a["speed"].as_f64().map(|s| s / 40.0));
     assert_eq!(b["next_pose"], serde_json::json!([101.0 / 40.0, 5.0, 0.0]));
 }
+
+#[test]
+fn a_scan_may_have_max_ranges_ranges_and_one_more_is_refused_while_reading() {
+    let mut s = session(AlgorithmKind::ArcBug, Params::default());
+    one(&mut s, r#"{"type":"hello","version":1,"goal":[300,200]}"#);
+    let full = scan_line([100.0, 200.0, 0.0], &vec![Some(20.0); MAX_RANGES]);
+    let c = one(&mut s, &full);
+    assert_eq!(
+        (c["type"].as_str(), c["seq"].as_u64()),
+        (Some("command"), Some(1)),
+        "{c}"
+    );
+    // 200 000 values in under 1 MiB: refused where the 16 385th ends (5
+    // characters a `null,`), not at the end of the line.
+    let wide = scan_line([100.0, 200.0, 0.0], &vec![None; 200_000]);
+    let e = one(&mut s, &wide);
+    let msg = e["message"].as_str().expect("message");
+    let head = "line 3: bad message: ranges: more than 16384 values (column ";
+    let column: usize = msg
+        .strip_prefix(head)
+        .and_then(|c| c.strip_suffix(')'))
+        .and_then(|c| c.parse().ok())
+        .unwrap_or_else(|| panic!("{msg}"));
+    let stop = wide.find("null").expect("ranges") + 16_385 * 5;
+    assert!(column.abs_diff(stop) <= 5, "stopped at column {column}, not {stop}");
+}
