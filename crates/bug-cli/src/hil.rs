@@ -1,33 +1,51 @@
 //! `bugsim hil`: hardware in the loop (\[0041\], \[0116\]). A robot (or a
 //! replayed log) sends scans and poses; bugsim answers each scan with the
 //! command its algorithm decides — the same bug-core code as in simulation.
-//! The line protocol is in docs/hil.md and [`protocol`]; `bugsim hil-replay`
-//! ([`replay`]) is a client that plays a scan log into a server.
+//! The line protocol is in docs/hil.md and [`protocol`]; the bounded server
+//! loop in [`server`] (both in bug-cli's library, so the fuzz targets drive
+//! them and their unit tests run once); `bugsim hil-replay` ([`replay`]) is
+//! a client that plays a scan log into a server.
 
-pub mod protocol;
 pub mod replay;
+pub use bug_cli::hil::{protocol, server};
 
 use alloc::sync::Arc;
 use core::net::SocketAddr;
-use std::io::{BufRead, BufReader, Write};
-use std::net::{TcpListener, TcpStream};
+use core::time::Duration;
+use std::net::{TcpListener, ToSocketAddrs};
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, anyhow, bail};
+use anyhow::{Context, Result, bail};
 use clap::Args;
 
 use crate::common::{load_map, load_params, parse_algorithm};
-use protocol::{Config, Reply, Session, encode};
+use protocol::{Config, Session};
+use server::{DEFAULT_IDLE_SECONDS, DEFAULT_MAX_CLIENTS, Limits};
 
-/// Longest accepted line, in bytes (1 MiB); a longer one gets an error.
-pub const MAX_LINE: usize = 1 << 20;
+/// The default `--listen` address: loopback only.
+const DEFAULT_LISTEN: &str = "127.0.0.1:7447";
+/// Longest `--idle-timeout`: one day.
+const MAX_IDLE_SECONDS: u64 = 86_400;
 
 /// Arguments of `bugsim hil`.
 #[derive(Debug, Args)]
 pub struct HilArgs {
-    /// Listen for TCP clients on ADDR:PORT (default 127.0.0.1:7447, loopback only).
+    /// Listen for TCP clients on ADDR:PORT (default 127.0.0.1:7447, loopback
+    /// only; any other address needs --allow-remote).
     #[arg(long, conflicts_with = "stdio")]
     pub listen: Option<String>,
+    /// Allow a --listen address that is not loopback: clients from other
+    /// hosts, and the protocol has no authentication.
+    #[arg(long, conflicts_with = "stdio")]
+    pub allow_remote: bool,
+    /// Most TCP clients connected at once; one more gets an error line and
+    /// is closed.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_MAX_CLIENTS, conflicts_with = "stdio")]
+    pub max_clients: usize,
+    /// Close a TCP client that sends nothing (or reads no reply) for this
+    /// many seconds, after telling it (1 to 86400).
+    #[arg(long, value_name = "SECONDS", default_value_t = DEFAULT_IDLE_SECONDS, conflicts_with = "stdio")]
+    pub idle_timeout: u64,
     /// Speak the protocol on stdin/stdout instead (one session, ends at EOF).
     #[arg(long)]
     pub stdio: bool,
@@ -56,6 +74,23 @@ pub fn execute(args: &HilArgs) -> Result<()> {
     if !(args.scale.is_finite() && args.scale > 0.0) {
         bail!("--scale {}: must be positive", args.scale);
     }
+    if args.max_clients == 0 {
+        bail!("--max-clients 0: must be at least 1");
+    }
+    if !(1..=MAX_IDLE_SECONDS).contains(&args.idle_timeout) {
+        bail!(
+            "--idle-timeout {}: must be between 1 and {MAX_IDLE_SECONDS} seconds",
+            args.idle_timeout
+        );
+    }
+    let limits = Limits {
+        max_clients: args.max_clients,
+        idle: Duration::from_secs(args.idle_timeout),
+    };
+    // Checked before the parameters and the map are loaded, so a refused
+    // address costs nothing.
+    let listen = args.listen.as_deref().unwrap_or(DEFAULT_LISTEN);
+    let addrs = listen_addresses(listen, args)?;
     let config = Config {
         algorithm: parse_algorithm(&args.algo)?,
         params: load_params(args.params.as_deref(), &args.sets)?,
@@ -65,144 +100,57 @@ pub fn execute(args: &HilArgs) -> Result<()> {
     if args.stdio {
         let stdin = std::io::stdin();
         let stdout = std::io::stdout();
-        serve(stdin.lock(), stdout.lock(), Session::new(config)).context("stdio")?;
+        server::serve(stdin.lock(), stdout.lock(), Session::new(config), limits.idle).context("stdio")?;
         return Ok(());
     }
-    let addr = args.listen.as_deref().unwrap_or("127.0.0.1:7447");
-    let listener = TcpListener::bind(addr).with_context(|| format!("cannot listen on {addr}"))?;
+    let listener = TcpListener::bind(&addrs[..]).with_context(|| format!("cannot listen on {listen}"))?;
     let local = listener.local_addr().context("listening socket")?;
-    announce(local, &config);
-    for conn in listener.incoming() {
-        match conn {
-            Ok(stream) => {
-                let config = config.clone();
-                std::thread::spawn(move || connection(stream, config));
-            }
-            Err(e) => eprintln!("bugsim hil: accept failed: {e}"),
-        }
-    }
+    announce(local, &config, limits);
+    server::accept(&listener, &config, limits);
     bail!("listener on {local} closed")
 }
 
-fn announce(local: SocketAddr, config: &Config) {
+/// The addresses `--listen` names, each loopback unless `--allow-remote`.
+fn listen_addresses(listen: &str, args: &HilArgs) -> Result<Vec<SocketAddr>> {
+    if args.stdio {
+        return Ok(Vec::new());
+    }
+    let addrs: Vec<SocketAddr> = listen
+        .to_socket_addrs()
+        .with_context(|| format!("--listen {listen}: not an ADDR:PORT (e.g. 127.0.0.1:7447)"))?
+        .collect();
+    if addrs.is_empty() {
+        bail!("--listen {listen}: names no address");
+    }
+    if let Some(remote) = addrs.iter().find(|a| !a.ip().is_loopback())
+        && !args.allow_remote
+    {
+        bail!(
+            "--listen {listen}: {} is not a loopback address; add --allow-remote to accept clients from \
+             other hosts (the protocol has no authentication)",
+            remote.ip()
+        );
+    }
+    Ok(addrs)
+}
+
+fn announce(local: SocketAddr, config: &Config, limits: Limits) {
     let reach = if local.ip().is_loopback() {
-        "loopback only: clients on this machine; --listen 0.0.0.0:PORT to accept others"
+        "loopback only: clients on this machine; --listen ADDR:PORT --allow-remote to accept others"
     } else {
-        "reachable from other hosts; the protocol has no authentication"
+        "reachable from other hosts"
     };
     eprintln!(
-        "bugsim hil: listening on {local} ({reach}); protocol v{}, one JSON object per line, algorithm {}",
+        "bugsim hil: listening on {local} ({reach}); protocol v{}, one JSON object per line, algorithm {}; \
+         at most {} clients, idle timeout {} s",
         protocol::VERSION,
-        config.algorithm.name()
+        config.algorithm.name(),
+        limits.max_clients,
+        limits.idle.as_secs()
     );
-}
-
-fn connection(stream: TcpStream, config: Config) {
-    let peer = stream
-        .peer_addr()
-        .map_or_else(|_| "unknown peer".to_string(), |p| p.to_string());
-    eprintln!("bugsim hil: {peer} connected");
-    // One short line each way per cycle: send at once, no Nagle delay.
-    if let Err(e) = stream.set_nodelay(true) {
-        eprintln!("bugsim hil: {peer}: cannot disable Nagle's algorithm: {e}");
-    }
-    let result = stream
-        .try_clone()
-        .map_err(|e| anyhow!(e))
-        .and_then(|w| serve(BufReader::new(stream), w, Session::new(config)));
-    match result {
-        Ok(lines) => eprintln!("bugsim hil: {peer} disconnected after {lines} lines"),
-        Err(e) => eprintln!("bugsim hil: {peer} dropped: {e:#}"),
-    }
-}
-
-/// Answers each line of `input` on `output` until end of input; returns the
-/// number of lines read.
-pub fn serve(mut input: impl BufRead, mut output: impl Write, mut session: Session) -> Result<u64> {
-    let mut buf = Vec::new();
-    let mut lines = 0u64;
-    loop {
-        buf.clear();
-        let (got, too_long) = read_line_limited(&mut input, &mut buf, MAX_LINE)?;
-        if got == 0 {
-            return Ok(lines);
-        }
-        lines += 1;
-        let replies = if too_long {
-            // Keep the session's line count in step with the client's.
-            session.handle("");
-            vec![Reply::Error {
-                message: format!("line {lines}: longer than {MAX_LINE} bytes; skipped"),
-            }]
-        } else {
-            match core::str::from_utf8(&buf) {
-                Ok(text) => session.handle(text),
-                Err(e) => {
-                    session.handle("");
-                    vec![Reply::Error {
-                        message: format!("line {lines}: not UTF-8 ({e})"),
-                    }]
-                }
-            }
-        };
-        for r in &replies {
-            writeln!(output, "{}", encode(r))?;
-        }
-        output.flush()?;
-    }
-}
-
-/// Reads one line (without its newline) into `buf`, keeping at most `limit`
-/// bytes; returns the bytes consumed (0 at end of input) and whether the
-/// line was longer than `limit`.
-fn read_line_limited(input: &mut impl BufRead, buf: &mut Vec<u8>, limit: usize) -> std::io::Result<(usize, bool)> {
-    let (mut consumed, mut too_long) = (0usize, false);
-    loop {
-        let chunk = match input.fill_buf() {
-            Ok(c) => c,
-            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
-            Err(e) => return Err(e),
-        };
-        if chunk.is_empty() {
-            return Ok((consumed, too_long));
-        }
-        let (take, done) = match chunk.iter().position(|&b| b == b'\n') {
-            Some(i) => (i + 1, true),
-            None => (chunk.len(), false),
-        };
-        let body = &chunk[..if done { take - 1 } else { take }];
-        if buf.len() + body.len() > limit {
-            too_long = true;
-        } else {
-            buf.extend_from_slice(body);
-        }
-        input.consume(take);
-        consumed += take;
-        if done {
-            return Ok((consumed, too_long));
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn long_lines_are_cut_and_reported_and_the_next_line_still_works() {
-        let mut input = Vec::new();
-        input.extend(core::iter::repeat_n(b'x', 50));
-        input.extend_from_slice(b"\r\nshort\nlast");
-        let mut r = std::io::Cursor::new(input);
-        let mut buf = Vec::new();
-        assert_eq!(read_line_limited(&mut r, &mut buf, 10).expect("read"), (52, true));
-        buf.clear();
-        assert_eq!(read_line_limited(&mut r, &mut buf, 10).expect("read"), (6, false));
-        assert_eq!(buf, b"short");
-        buf.clear();
-        assert_eq!(read_line_limited(&mut r, &mut buf, 10).expect("read"), (4, false));
-        assert_eq!(buf, b"last");
-        buf.clear();
-        assert_eq!(read_line_limited(&mut r, &mut buf, 10).expect("read"), (0, false));
+    if !local.ip().is_loopback() {
+        eprintln!(
+            "bugsim hil: warning: {local} accepts clients from other hosts, and the protocol has no authentication"
+        );
     }
 }

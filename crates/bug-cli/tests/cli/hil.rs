@@ -12,16 +12,25 @@ use crate::common::*;
 use serde_json::{Value, json};
 
 /// A running `bugsim hil --listen 127.0.0.1:0`, killed on drop.
-struct Server {
+pub struct Server {
     child: Child,
-    addr: String,
-    banner: String,
+    /// The address it listens on.
+    pub addr: String,
+    /// Its first stderr line, and the warning line after it when it
+    /// listens beyond loopback.
+    pub banner: String,
 }
 
 impl Server {
-    fn start(args: &[&str]) -> Self {
+    /// Starts `bugsim hil --listen 127.0.0.1:0 ARGS` and reads its banner.
+    pub fn start(args: &[&str]) -> Self {
+        Self::start_on("127.0.0.1:0", args)
+    }
+
+    /// Starts `bugsim hil --listen LISTEN ARGS` and reads its banner.
+    pub fn start_on(listen: &str, args: &[&str]) -> Self {
         let mut child = bugsim()
-            .args(["hil", "--listen", "127.0.0.1:0"])
+            .args(["hil", "--listen", listen])
             .args(args)
             .stdin(Stdio::null())
             .stdout(Stdio::null())
@@ -31,6 +40,9 @@ impl Server {
         let mut err = BufReader::new(child.stderr.take().expect("stderr"));
         let mut banner = String::new();
         err.read_line(&mut banner).expect("banner");
+        if banner.contains("reachable from other hosts") {
+            err.read_line(&mut banner).expect("warning");
+        }
         // Keep draining stderr so the server never blocks on it.
         std::thread::spawn(move || {
             let mut sink = String::new();
@@ -45,7 +57,13 @@ impl Server {
         Self { child, addr, banner }
     }
 
-    fn connect(&self) -> Client {
+    /// The server's process id (for /proc/PID/status).
+    pub fn pid(&self) -> u32 {
+        self.child.id()
+    }
+
+    /// A client connected to it, with a 30 s read timeout.
+    pub fn connect(&self) -> Client {
         let stream = TcpStream::connect(&self.addr).expect("connect");
         stream.set_read_timeout(Some(Duration::from_secs(30))).expect("timeout");
         stream.set_nodelay(true).expect("nodelay");
@@ -63,23 +81,39 @@ impl Drop for Server {
     }
 }
 
-struct Client {
-    reader: BufReader<TcpStream>,
-    writer: TcpStream,
+/// One TCP client of a [`Server`].
+pub struct Client {
+    /// The buffered read half.
+    pub reader: BufReader<TcpStream>,
+    /// The write half.
+    pub writer: TcpStream,
 }
 
 impl Client {
-    fn send(&mut self, line: &str) {
+    /// Sends one line.
+    pub fn send(&mut self, line: &str) {
         writeln!(self.writer, "{line}").expect("send");
     }
 
-    fn recv(&mut self) -> Value {
+    /// Reads one reply line as JSON.
+    pub fn recv(&mut self) -> Value {
         let mut line = String::new();
         self.reader.read_line(&mut line).expect("reply");
         serde_json::from_str(&line).unwrap_or_else(|e| panic!("{e}: {line:?}"))
     }
 
-    fn ask(&mut self, line: &str) -> Value {
+    /// Reads the server's last line, an `error`, and checks the connection
+    /// is closed after it; returns its message.
+    pub fn goodbye(&mut self) -> String {
+        let last = self.recv();
+        assert_eq!(last["type"], "error", "{last}");
+        let mut rest = String::new();
+        assert_eq!(self.reader.read_line(&mut rest).expect("closed"), 0, "{rest}");
+        last["message"].as_str().unwrap_or_default().to_string()
+    }
+
+    /// Sends one line and reads one reply.
+    pub fn ask(&mut self, line: &str) -> Value {
         self.send(line);
         self.recv()
     }
@@ -222,6 +256,88 @@ fn hello_with_a_start_gets_the_simulated_trajectory() {
         ((x - 400.0).powi(2) + (y - 200.0).powi(2)).sqrt() <= 0.5,
         "ends at the goal: {last:?}"
     );
+}
+
+#[test]
+fn a_client_past_max_clients_is_refused_with_one_line_and_its_place_is_freed() {
+    let server = Server::start(&["--algo", "polyline-bug", "--max-clients", "2"]);
+    assert!(server.banner.contains("at most 2 clients"), "{}", server.banner);
+    let hello = r#"{"type":"hello","version":1,"goal":[40,20]}"#;
+    let mut first = server.connect();
+    let mut second = server.connect();
+    assert_eq!(first.ask(hello)["type"], "ready");
+    assert_eq!(second.ask(hello)["type"], "ready");
+    assert_eq!(
+        server.connect().goodbye(),
+        "server full: 2 clients connected (--max-clients 2); try again later"
+    );
+    // The admitted clients are untouched; once one leaves, a newcomer gets
+    // its place (as soon as the server has seen the close).
+    assert_eq!(second.ask(hello)["type"], "ready");
+    drop(first);
+    let mut admitted = false;
+    for _ in 0..100 {
+        let mut c = server.connect();
+        if c.ask(hello)["type"] == "ready" {
+            admitted = true;
+            break;
+        }
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    assert!(admitted, "no place freed after a client left");
+}
+
+#[test]
+fn an_idle_client_is_told_and_closed() {
+    let server = Server::start(&["--algo", "polyline-bug", "--idle-timeout", "1"]);
+    assert!(server.banner.contains("idle timeout 1 s"), "{}", server.banner);
+    let mut c = server.connect();
+    assert_eq!(c.ask(r#"{"type":"hello","version":1,"goal":[40,20]}"#)["type"], "ready");
+    assert_eq!(
+        c.goodbye(),
+        "nothing received for 1 s (--idle-timeout); closing the connection"
+    );
+}
+
+#[test]
+fn listening_beyond_loopback_needs_allow_remote_and_warns() {
+    let t = tempfile::tempdir().expect("tempdir");
+    assert_error(
+        &run_in(t.path(), &["hil", "--algo", "polyline-bug", "--listen", "0.0.0.0:0"]),
+        "--listen 0.0.0.0:0: 0.0.0.0 is not a loopback address; add --allow-remote",
+    );
+    let server = Server::start_on("0.0.0.0:0", &["--algo", "polyline-bug", "--allow-remote"]);
+    let (banner, warning) = server.banner.split_once('\n').expect("two lines");
+    assert!(banner.contains("reachable from other hosts"), "{banner}");
+    assert!(
+        warning.starts_with("bugsim hil: warning: 0.0.0.0:")
+            && warning.contains("accepts clients from other hosts, and the protocol has no authentication"),
+        "{warning}"
+    );
+}
+
+#[test]
+fn bad_server_flags_give_one_line_and_exit_2() {
+    let t = tempfile::tempdir().expect("tempdir");
+    let cases: [(&[&str], &str); 6] = [
+        (&["--max-clients", "0"], "--max-clients 0: must be at least 1"),
+        (&["--max-clients", "-3"], "invalid value '-3' for '--max-clients <N>'"),
+        (
+            &["--idle-timeout", "0"],
+            "--idle-timeout 0: must be between 1 and 86400 seconds",
+        ),
+        (
+            &["--idle-timeout", "86401"],
+            "--idle-timeout 86401: must be between 1 and 86400 seconds",
+        ),
+        (&["--listen", "nonsense"], "--listen nonsense: not an ADDR:PORT"),
+        (&["--stdio", "--max-clients", "3"], "cannot be used with"),
+    ];
+    for (args, want) in cases {
+        let mut all = vec!["hil", "--algo", "polyline-bug"];
+        all.extend_from_slice(args);
+        assert_error(&run_in(t.path(), &all), want);
+    }
 }
 
 fn stdio(args: &[&str], input: &str) -> (String, String, Option<i32>) {

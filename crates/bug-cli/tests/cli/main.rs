@@ -14,6 +14,7 @@ mod batch_reach;
 mod demo_bench;
 mod grid_bug2;
 mod hil;
+mod hil_soak;
 mod map_cmd;
 mod online;
 mod run_render;
