@@ -16,6 +16,8 @@
 //! do. Saving writes `NAME.yaml` and `NAME.pgm` (0 occupied, 254 free, as
 //! map_saver does) with the grid's cell size and origin.
 
+mod yaml;
+
 use alloc::format;
 use alloc::string::{String, ToString};
 use alloc::vec::Vec;
@@ -24,6 +26,7 @@ use std::path::{Path, PathBuf};
 use image::codecs::pnm::{PnmEncoder, PnmSubtype, SampleEncoding};
 use image::{ExtendedColorType, ImageEncoder, ImageReader};
 
+pub use self::yaml::parse_ros_yaml;
 use super::{IoError, MAX_IMAGE_SIDE, read_text, write_bytes};
 use crate::geom::Vector;
 use crate::map::OccupancyGrid;
@@ -77,92 +80,6 @@ impl RosMapMeta {
         };
         occupied || !free
     }
-}
-
-fn parse_err(name: &str, line: usize, message: impl Into<String>) -> IoError {
-    IoError::Parse {
-        path: name.to_string(),
-        line,
-        message: message.into(),
-    }
-}
-
-/// 1-based line where `key:` starts a line of `text` (1 when absent).
-fn key_line(text: &str, key: &str) -> usize {
-    text.lines()
-        .position(|l| {
-            l.trim_start()
-                .strip_prefix(key)
-                .is_some_and(|r| r.trim_start().starts_with(':'))
-        })
-        .map_or(1, |i| i + 1)
-}
-
-fn number(v: &serde_yaml::Value) -> Option<f64> {
-    v.as_f64().or_else(|| v.as_i64().map(|i| i as f64))
-}
-
-/// Parses a map_server YAML text; errors give the 1-based line.
-pub fn parse_ros_yaml(text: &str, name: &str) -> Result<RosMapMeta, IoError> {
-    let doc: serde_yaml::Value = serde_yaml::from_str(text).map_err(|e| {
-        let line = e.location().map_or(1, |l| l.line());
-        parse_err(name, line, crate::io::first_line(&e.to_string()))
-    })?;
-    let map = doc
-        .as_mapping()
-        .ok_or_else(|| parse_err(name, 1, "expected a mapping of map_server keys"))?;
-    let get = |key: &str| map.get(serde_yaml::Value::from(key));
-    let bad = |key: &str, what: &str| parse_err(name, key_line(text, key), format!("{key}: {what}"));
-    let image = get("image")
-        .ok_or_else(|| parse_err(name, 1, "missing key 'image'"))?
-        .as_str()
-        .ok_or_else(|| bad("image", "expected a file name"))?;
-    let resolution = number(get("resolution").ok_or_else(|| parse_err(name, 1, "missing key 'resolution'"))?)
-        .filter(|r| r.is_finite() && *r > 0.0)
-        .ok_or_else(|| bad("resolution", "expected a positive number"))?;
-    let origin_v = get("origin").ok_or_else(|| parse_err(name, 1, "missing key 'origin'"))?;
-    let origin: Vec<f64> = origin_v
-        .as_sequence()
-        .map(|s| s.iter().filter_map(number).filter(|v| v.is_finite()).collect())
-        .unwrap_or_default();
-    if origin.len() != 3 || origin_v.as_sequence().map(Vec::len) != Some(3) {
-        return Err(bad("origin", "expected [x, y, yaw]"));
-    }
-    let negate = match get("negate") {
-        None => false,
-        Some(v) => v
-            .as_bool()
-            .or_else(|| v.as_i64().filter(|i| *i == 0 || *i == 1).map(|i| i == 1))
-            .ok_or_else(|| bad("negate", "expected 0 or 1"))?,
-    };
-    let thresh = |key: &str, default: f64| -> Result<f64, IoError> {
-        match get(key) {
-            None => Ok(default),
-            Some(v) => number(v)
-                .filter(|t| (0.0..=1.0).contains(t))
-                .ok_or_else(|| bad(key, "expected a number in [0, 1]")),
-        }
-    };
-    let occupied_thresh = thresh("occupied_thresh", 0.65)?;
-    let free_thresh = thresh("free_thresh", 0.196)?;
-    if free_thresh > occupied_thresh {
-        return Err(bad("free_thresh", "must not exceed occupied_thresh"));
-    }
-    let mode = match get("mode").map(|m| m.as_str()) {
-        None | Some(Some("trinary")) => RosMode::Trinary,
-        Some(Some("scale")) => RosMode::Scale,
-        Some(Some("raw")) => RosMode::Raw,
-        Some(_) => return Err(bad("mode", "expected trinary, scale or raw")),
-    };
-    Ok(RosMapMeta {
-        image: PathBuf::from(image),
-        resolution,
-        origin: [origin[0], origin[1], origin[2]],
-        negate,
-        occupied_thresh,
-        free_thresh,
-        mode,
-    })
 }
 
 /// Decodes an image to averaged grey levels, refusing huge images from
@@ -277,27 +194,5 @@ mod tests {
         let meta = parse_ros_yaml(&(YAML.to_string() + "mode: raw\n"), "m.yaml").expect("parses");
         assert_eq!(meta.mode, RosMode::Raw);
         assert!(!meta.is_obstacle(0) && meta.is_obstacle(100) && meta.is_obstacle(255));
-    }
-
-    #[test]
-    fn malformed_yaml_names_the_line() {
-        let msg = |t: &str| format!("{}", parse_ros_yaml(t, "bad.yaml").expect_err("rejected"));
-        assert_eq!(
-            msg("image: m.pgm\nresolution: -1\norigin: [0, 0, 0]\n"),
-            "bad.yaml:2: resolution: expected a positive number"
-        );
-        assert_eq!(
-            msg("image: m.pgm\nresolution: 0.1\norigin: [0, 0]\n"),
-            "bad.yaml:3: origin: expected [x, y, yaw]"
-        );
-        assert_eq!(
-            msg("image: m.pgm\norigin: [0, 0, 0]\n"),
-            "bad.yaml:1: missing key 'resolution'"
-        );
-        assert!(msg("image: m.pgm\nresolution: 0.1\n  bad: : x\norigin: [0,0,0]\n").starts_with("bad.yaml:3: "));
-        assert_eq!(
-            msg("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 3\n"),
-            "bad.yaml:4: negate: expected 0 or 1"
-        );
     }
 }
