@@ -2,6 +2,17 @@
 //!
 //! Entry point: [`RangeNoise`], drawn from a seed the caller gives (the core
 //! holds no global random state), so a noisy run is reproducible bit for bit.
+//!
+//! Why not `rand_distr::Normal` (0.6, February 2026, rust-random; kept and
+//! no_std): its ziggurat calls `exp` and `ln` through num-traits' `Float`,
+//! which is std's `f64::exp` (the platform's maths library) as soon as any
+//! crate in the build enables `num-traits/std` — bugsim's std build does,
+//! through `image` — and the `libm` crate only otherwise. The same seed
+//! could then draw different noise natively than on wasm32 or thumbv7em,
+//! and which maths runs would depend on unrelated dependencies' features.
+//! Box–Muller here calls `libm` by name, so every target computes the same
+//! bits, and a seed keeps drawing the noise it drew in earlier releases
+//! (scenario files carry `noise_seed`).
 
 use core::f64::consts::PI;
 
