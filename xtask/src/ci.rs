@@ -36,6 +36,11 @@ fn steps() -> Vec<Step> {
     vec![
         step("format", "cargo", &["fmt", "--all", "--check"]),
         step(
+            "dependency policy (cargo deny: licences, bans, sources)",
+            "cargo",
+            &["xtask", "deny"],
+        ),
+        step(
             "clippy (native)",
             "cargo",
             &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"],

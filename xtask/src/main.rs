@@ -1,6 +1,7 @@
 //! Build tasks for bugsim, run as `cargo xtask <task>`.
 
 mod ci;
+mod deny;
 mod e2e;
 mod fuzz;
 mod maps;
@@ -35,7 +36,8 @@ fn run() -> Result<()> {
         Some("serve") => serve::run(&args),
         Some("e2e") => e2e::run(&args),
         Some("fuzz") => fuzz::run(&args),
-        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
-        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
+        Some("deny") => deny::run(),
+        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny)"),
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny)"),
     }
 }
