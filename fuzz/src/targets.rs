@@ -76,12 +76,20 @@ pub fn movingai_scen(data: &[u8]) {
     let _ = io::scen_string(&scen);
 }
 
-/// A folder of this process for the files a reader must open by path.
+/// A folder of this process for the files a reader must open by path: in
+/// memory (`/dev/shm`) where the system has one, else the temp folder.
+/// Rewriting two files per input on a disk file system made `ros_map` four
+/// times slower than `web_ros_map`, the same parse without files; the
+/// reader still opens them by path either way.
 fn scratch() -> Option<&'static Path> {
     static DIR: OnceLock<Option<PathBuf>> = OnceLock::new();
     DIR.get_or_init(|| {
-        let dir = std::env::temp_dir().join(format!("bug-fuzz-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).ok().map(|()| dir)
+        let name = format!("bug-fuzz-{}", std::process::id());
+        [PathBuf::from("/dev/shm"), std::env::temp_dir()]
+            .into_iter()
+            .filter(|base| base.is_dir())
+            .map(|base| base.join(&name))
+            .find(|dir| std::fs::create_dir_all(dir).is_ok())
     })
     .as_deref()
 }
