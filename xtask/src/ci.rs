@@ -66,6 +66,7 @@ fn steps() -> Vec<Step> {
                 "thumbv7em-none-eabihf",
             ],
         ),
+        step("bug-core on a Cortex-M4 in QEMU (mcu)", "cargo", &["xtask", "mcu"]),
         step("tests", "cargo", &["test", "--workspace"]),
         // Every fuzz target, 10 000 seeded inputs each, reusing what the tests
         // just built: a test target, because `cargo run -p bug-fuzz` resolves

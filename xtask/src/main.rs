@@ -4,6 +4,7 @@ mod ci;
 mod e2e;
 mod fuzz;
 mod maps;
+mod mcu;
 mod serve;
 mod web;
 
@@ -35,6 +36,7 @@ fn run() -> Result<()> {
         Some("serve") => serve::run(&args),
         Some("e2e") => e2e::run(&args),
         Some("fuzz") => fuzz::run(&args),
+        Some("mcu") => mcu::run(),
         Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
         None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz)"),
     }
