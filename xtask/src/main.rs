@@ -5,6 +5,7 @@ mod deny;
 mod e2e;
 mod fuzz;
 mod maps;
+mod mcu;
 mod serve;
 mod web;
 
@@ -37,7 +38,8 @@ fn run() -> Result<()> {
         Some("e2e") => e2e::run(&args),
         Some("fuzz") => fuzz::run(&args),
         Some("deny") => deny::run(),
-        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny)"),
-        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny)"),
+        Some("mcu") => mcu::run(),
+        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu)"),
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu)"),
     }
 }
