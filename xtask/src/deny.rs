@@ -39,8 +39,16 @@ pub fn run() -> Result<()> {
             CARGO_DENY_VERSION,
         ]))?;
     }
-    // `--offline`: no crate, advisory or std-replacement fetches; `--locked`:
-    // the check reads Cargo.lock as committed instead of updating it.
+    // cargo-deny reads every crate's manifest, for every target; a fresh
+    // clone has not downloaded them all (the wasm32 and firmware-only ones
+    // come later in CI), so fetch them first, as Cargo.lock pins them.
+    run_checked(
+        Command::new("cargo")
+            .args(["fetch", "--locked"])
+            .current_dir(workspace_root()),
+    )?;
+    // `--offline`: no advisory-database or std-replacement fetches;
+    // `--locked`: the check reads Cargo.lock as committed.
     run_checked(
         Command::new("cargo")
             .args(["deny", "--offline", "--locked", "check", "licenses", "bans", "sources"])
