@@ -1,55 +1,27 @@
 //! Undo and redo of map edits.
 //!
 //! Entry point: [`History`]. Before each edit the app pushes a
-//! [`MapSnapshot`] of the map; undo swaps the current map with the last
+//! [`MapCells`] snapshot of the map; undo swaps the current map with the last
 //! snapshot, redo swaps back. Snapshots keep the cells only (one byte per
 //! cell); the distance field is rebuilt by `OccupancyGrid::from_cells`.
 
+use bug_core::map::MapCells;
 use bug_core::prelude::*;
 
 /// How many edits can be undone.
 pub const UNDO_DEPTH: usize = 64;
 
-/// A map's cells and geometry, enough to rebuild it.
-#[derive(Debug, Clone, PartialEq)]
-pub struct MapSnapshot {
-    width: u32,
-    height: u32,
-    cell_size: f64,
-    origin: Vector,
-    cells: Vec<bool>,
-}
-
-impl MapSnapshot {
-    /// Takes a snapshot of `map`.
-    pub fn of(map: &OccupancyGrid) -> Self {
-        Self {
-            width: map.width(),
-            height: map.height(),
-            cell_size: map.cell_size(),
-            origin: map.origin(),
-            cells: map.cells().to_vec(),
-        }
-    }
-
-    /// Rebuilds the map (distance field included); `None` if the snapshot
-    /// is somehow inconsistent.
-    pub fn restore(&self) -> Option<OccupancyGrid> {
-        OccupancyGrid::from_cells(self.width, self.height, self.cell_size, self.origin, self.cells.clone()).ok()
-    }
-}
-
 /// The undo and redo stacks.
 #[derive(Debug, Clone, Default)]
 pub struct History {
-    undo: Vec<MapSnapshot>,
-    redo: Vec<MapSnapshot>,
+    undo: Vec<MapCells>,
+    redo: Vec<MapCells>,
 }
 
 impl History {
     /// Records `map` as it is before an edit; clears the redo stack.
     pub fn record(&mut self, map: &OccupancyGrid) {
-        let snap = MapSnapshot::of(map);
+        let snap = MapCells::from(map);
         if self.undo.last() == Some(&snap) {
             return;
         }
@@ -86,14 +58,14 @@ impl History {
         self.redo.clear();
     }
 
-    fn swap(from: &mut Vec<MapSnapshot>, to: &mut Vec<MapSnapshot>, map: &mut OccupancyGrid) -> bool {
+    fn swap(from: &mut Vec<MapCells>, to: &mut Vec<MapCells>, map: &mut OccupancyGrid) -> bool {
         let Some(snap) = from.pop() else {
             return false;
         };
-        let Some(restored) = snap.restore() else {
+        let Ok(restored) = snap.into_grid() else {
             return false;
         };
-        to.push(MapSnapshot::of(map));
+        to.push(MapCells::from(&*map));
         *map = restored;
         true
     }

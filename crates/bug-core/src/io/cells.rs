@@ -1,63 +1,16 @@
-//! A map file's cells alone, without the distance field that
-//! [`OccupancyGrid`] computes on every load: what a summary of the file
-//! (`bugsim map info`) needs. An 8192 × 8192 image then costs its decoded
-//! pixels and one flag a cell, not an RGBA copy and an exact Euclidean
-//! distance transform.
+//! A map file's [`MapCells`] alone, without the distance field that an
+//! [`OccupancyGrid`](crate::map::OccupancyGrid) computes on every load:
+//! what a summary of the file (`bugsim map info`) needs. An 8192 × 8192
+//! image then costs its decoded pixels and one flag a cell, not an RGBA
+//! copy and an exact Euclidean distance transform.
 
 use std::path::Path;
 
 use super::image_map::{MAX_IMAGE_SIDE, image_cells_bytes};
 use super::{IoError, extension, load_map_file};
 use crate::geom::Vector;
-use crate::map::OccupancyGrid;
+use crate::map::MapCells;
 use alloc::string::ToString;
-use alloc::vec::Vec;
-
-/// A map's size, frame and occupancy flags, row-major from the top row as
-/// in [`OccupancyGrid::cells`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct MapCells {
-    /// Columns.
-    pub width: u32,
-    /// Rows.
-    pub height: u32,
-    /// World units per cell.
-    pub cell_size: f64,
-    /// World position of the map's lower-left corner.
-    pub origin: Vector,
-    /// `true` where a cell is an obstacle.
-    pub cells: Vec<bool>,
-}
-
-impl MapCells {
-    /// Share of free cells, as [`OccupancyGrid::free_share`].
-    pub fn free_share(&self) -> f64 {
-        let free = self.cells.iter().filter(|&&o| !o).count();
-        free as f64 / self.cells.len() as f64
-    }
-
-    /// World width (columns × cell size).
-    pub fn world_width(&self) -> f64 {
-        f64::from(self.width) * self.cell_size
-    }
-
-    /// World height (rows × cell size).
-    pub fn world_height(&self) -> f64 {
-        f64::from(self.height) * self.cell_size
-    }
-}
-
-impl From<&OccupancyGrid> for MapCells {
-    fn from(map: &OccupancyGrid) -> Self {
-        Self {
-            width: map.width(),
-            height: map.height(),
-            cell_size: map.cell_size(),
-            origin: map.origin(),
-            cells: map.cells().to_vec(),
-        }
-    }
-}
 
 /// Loads a map file's cells, choosing the reader by extension as
 /// [`load_map_file`] does. Images are decoded straight to cells; Moving AI

@@ -17,7 +17,9 @@ pub mod scan;
 use alloc::string::{String, ToString};
 use std::path::Path;
 
-pub use cells::{MapCells, load_map_cells};
+/// A map's cells without its distance field (the type lives in [`crate::map`]).
+pub use crate::map::MapCells;
+pub use cells::load_map_cells;
 pub use image_map::{
     MAX_IMAGE_SIDE, OBSTACLE_THRESHOLD, load_image_map, load_image_map_bytes, map_to_image, map_to_png_bytes,
     save_image_map,

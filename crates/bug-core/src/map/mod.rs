@@ -12,11 +12,13 @@
 //! (col, row) is (origin.x + (col + ½)·s, origin.y + (height − row − ½)·s).
 //! Everything outside the grid counts as obstacle (the map border).
 
+mod cells;
 mod distance;
 mod edit;
 mod frame;
 mod sample;
 
+pub use cells::MapCells;
 pub use edit::GridEdit;
 pub(crate) use frame::grid_frame_accessors;
 
