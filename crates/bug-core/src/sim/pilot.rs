@@ -77,11 +77,26 @@ impl Pilot {
     /// A pilot running `kind` toward `goal`. Parameters are not validated
     /// here; [`Params::validate`] first.
     pub fn new(kind: AlgorithmKind, params: &Params, goal: Point) -> Self {
+        let algorithm = algorithms::create(kind, params);
+        // An algorithm without a tentacle antenna never reads the set: an
+        // empty one spares polyline Bug 16 tentacles of samples (23 KiB, a
+        // quarter of a microcontroller's RAM budget).
+        let tentacles = if algorithm.tentacle_antenna().is_some() {
+            TentacleSet::from_params(params)
+        } else {
+            TentacleSet::new(
+                params.min_turn_radius,
+                params.rho,
+                0,
+                params.tentacle_length,
+                params.tentacle_spacing,
+            )
+        };
         Self {
-            algorithm: algorithms::create(kind, params),
+            algorithm,
             params: params.clone(),
             body: params.body(),
-            tentacles: TentacleSet::from_params(params),
+            tentacles,
             goal,
             readings: Vec::new(),
             predictions: Vec::new(),
@@ -143,7 +158,7 @@ impl Pilot {
         &self.predictions
     }
 
-    /// The tentacle set.
+    /// The tentacle set (empty for an algorithm without a tentacle antenna).
     pub fn tentacle_set(&self) -> &TentacleSet {
         &self.tentacles
     }
