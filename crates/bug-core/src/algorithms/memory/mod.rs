@@ -26,33 +26,73 @@ use chunks::{Chunks, Cursor};
 /// A cell index: x cell, then y cell (the order points come out in).
 type Key = (i64, i64);
 
-/// Sensed points near the car, at most one per grid cell (module docs).
-#[derive(Debug, Clone, PartialEq)]
-pub struct PointMemory {
+/// The square cells a memory's points are filed in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Grid {
     /// Side of a cell (map units).
     cell: f64,
     /// `1 / cell` when that is exact (a cell of a power of two, as every
     /// algorithm's is): `x * inverse` is then `x / cell` bit for bit, and a
-    /// microcontroller without a double-precision unit multiplies several
-    /// times faster than it divides.
+    /// microcontroller without a double-precision unit multiplies faster
+    /// than it divides.
     inverse: Option<f64>,
+}
+
+impl Grid {
+    /// Cells of side `cell`.
+    fn new(cell: f64) -> Self {
+        let inverse = 1.0 / cell;
+        let exact = is_power_of_two(cell) && inverse.is_normal() && inverse * cell == 1.0;
+        Self {
+            cell,
+            inverse: exact.then_some(inverse),
+        }
+    }
+
+    /// The cell index of coordinate `v`.
+    fn index(self, v: f64) -> i64 {
+        let scaled = match self.inverse {
+            Some(inverse) => v * inverse,
+            None => v / self.cell,
+        };
+        libm::floor(scaled) as i64
+    }
+
+    /// The cell holding `p`.
+    fn key(self, p: Point) -> Key {
+        (self.index(p.x), self.index(p.y))
+    }
+
+    /// Whether `q`'s cell comes before `key`, its y index computed only
+    /// when the x indices tie (the binary searches' comparison).
+    fn before(self, q: Point, key: Key) -> bool {
+        match self.index(q.x).cmp(&key.0) {
+            core::cmp::Ordering::Equal => self.index(q.y) < key.1,
+            order => order.is_lt(),
+        }
+    }
+}
+
+/// Sensed points near the car, at most one per grid cell (module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointMemory {
+    /// The cells.
+    grid: Grid,
     /// Minimum distance between two kept points, when more than a cell's.
     spacing: Option<f64>,
     /// The kept points sorted by their cells' keys, each key computed from
     /// its point: about 20 bytes a point where a B-tree map took about 50,
     /// which is what lets polyline Bug's memories fit a microcontroller's
     /// RAM.
-    points: Chunks,
+    points: Chunks<Key>,
 }
 
 impl PointMemory {
     /// A memory keeping the first point offered in each `cell` × `cell`
     /// square.
     pub fn new(cell: f64) -> Self {
-        let inverse = 1.0 / cell;
         Self {
-            cell,
-            inverse: (inverse.is_normal() && inverse * cell == 1.0 && is_power_of_two(cell)).then_some(inverse),
+            grid: Grid::new(cell),
             spacing: None,
             points: Chunks::default(),
         }
@@ -69,32 +109,14 @@ impl PointMemory {
         }
     }
 
-    /// The cell index of coordinate `v`.
-    fn index(&self, v: f64) -> i64 {
-        let scaled = match self.inverse {
-            Some(inverse) => v * inverse,
-            None => v / self.cell,
-        };
-        libm::floor(scaled) as i64
-    }
-
     /// The cell holding `p`.
     fn key(&self, p: Point) -> Key {
-        (self.index(p.x), self.index(p.y))
-    }
-
-    /// Whether `q`'s cell comes before `key`, its y index computed only
-    /// when the x indices tie (the binary searches' comparison).
-    fn before(&self, q: Point, key: Key) -> bool {
-        match self.index(q.x).cmp(&key.0) {
-            core::cmp::Ordering::Equal => self.index(q.y) < key.1,
-            order => order.is_lt(),
-        }
+        self.grid.key(p)
     }
 
     /// The first kept point whose key is not less than `key`.
     fn first_from(&self, key: Key) -> Cursor {
-        self.points.partition_point(|q| self.before(q, key))
+        self.points.partition_point(key, |q| self.grid.before(q, key))
     }
 
     /// The kept points whose cells lie in the rectangle `lo`..=`hi` (both
@@ -130,7 +152,7 @@ impl PointMemory {
     /// cells within `spacing` of `p`'s cell can hold one.
     fn crowded(&self, p: Point, spacing: f64) -> bool {
         let (cx, cy) = self.key(p);
-        let k = libm::ceil(spacing / self.cell) as i64;
+        let k = libm::ceil(spacing / self.grid.cell) as i64;
         // Saturating: a point far out (a HIL pose of 1.8e19) has its key cast
         // to i64::MAX, and the cells beyond it do not exist anyway.
         let lo = (cx.saturating_sub(k), cy.saturating_sub(k));
@@ -147,13 +169,15 @@ impl PointMemory {
         if taken || self.spacing.is_some_and(|s| self.crowded(p, s)) {
             return;
         }
-        self.points.insert(at, p);
+        let grid = self.grid;
+        self.points.insert(at, p, key, |q| grid.key(q));
     }
 
     /// Drops the points farther than `radius` from `centre` (the memory's
     /// bound: the car forgets what it has driven away from).
     pub fn forget_beyond(&mut self, centre: Point, radius: f64) {
-        self.points.retain(|q| distance(q, centre) <= radius);
+        let grid = self.grid;
+        self.points.retain(|q| distance(q, centre) <= radius, |q| grid.key(q));
     }
 
     /// One cycle's bookkeeping: forgets the points farther than `radius`
@@ -289,14 +313,14 @@ mod tests {
 
     #[test]
     fn a_power_of_two_cell_indexes_as_the_division_does_and_others_divide() {
-        assert!(PointMemory::new(0.25).inverse.is_some());
-        assert!(PointMemory::spaced(0.5).inverse.is_some());
-        assert!(PointMemory::new(0.3).inverse.is_none());
+        assert!(PointMemory::new(0.25).grid.inverse.is_some());
+        assert!(PointMemory::spaced(0.5).grid.inverse.is_some());
+        assert!(PointMemory::new(0.3).grid.inverse.is_none());
         let m = PointMemory::new(0.25);
         let mut x = 1.0e-310_f64; // subnormal, then up past overflow of x / 0.25
         while x.is_finite() {
             for v in [x, -x, x * 1.37, -x * 2.9] {
-                assert_eq!(m.index(v), libm::floor(v / 0.25) as i64, "{v:e}");
+                assert_eq!(m.grid.index(v), libm::floor(v / 0.25) as i64, "{v:e}");
             }
             x *= 3.1;
         }
