@@ -9,7 +9,7 @@ use embedded_alloc::LlffHeap;
 
 /// Bytes of heap (memory.x says why not less); the rest of RAM is statics
 /// and stack.
-pub const SIZE: usize = 160 * 1024;
+pub const SIZE: usize = 80 * 1024;
 
 /// An allocator that records its peak use.
 struct PeakHeap {
