@@ -8,6 +8,7 @@ use crate::drive::Motion;
 use crate::geom::{Point, Pose, Side, distance, vector_heading, wrap_angle};
 use crate::tentacle::{Tentacle, free_length_local};
 
+use super::via::CsPath;
 use super::{ArcBug, STRAIGHT_RADIUS, View};
 
 impl ArcBug {
@@ -107,23 +108,5 @@ impl ArcBug {
 /// side whose circle leaves `goal` outside, the arc to the tangent through
 /// `goal` plus that tangent. Infinite when `goal` lies inside both circles.
 pub fn car_path_to_point(pose: &Pose, goal: Point, radius: f64) -> f64 {
-    let mut best = f64::INFINITY;
-    for side in [Side::Left, Side::Right] {
-        let sign = side.sign();
-        let centre = pose.position() + pose.left() * (sign * radius);
-        let w = goal - centre;
-        let dc = libm::sqrt(w.x * w.x + w.y * w.y);
-        if dc.is_nan() || dc < radius {
-            continue;
-        }
-        let tangent = libm::sqrt(dc * dc - radius * radius);
-        // Angles on the circle, measured at its centre: where the car is,
-        // and where the tangent to T leaves it (CCW for left turns).
-        let start = vector_heading(pose.position() - centre);
-        let leave = vector_heading(w) - sign * libm::atan2(tangent, radius);
-        let turn = libm::fmod(sign * (leave - start), 2.0 * PI);
-        let turn = if turn < 0.0 { turn + 2.0 * PI } else { turn };
-        best = best.min(radius * turn + tangent);
-    }
-    best
+    CsPath::to_point(pose, goal, radius).map_or(f64::INFINITY, |p| p.length)
 }

@@ -122,6 +122,7 @@ mod reverse;
 mod select;
 mod sizes;
 mod states;
+mod via;
 mod view;
 mod viewpoints;
 
@@ -173,6 +174,10 @@ const VIEWPOINT_SPACING: f64 = 4.0;
 const VIEWPOINT_TURN: f64 = 0.5;
 /// At most this many viewpoints.
 const VIEWPOINT_CAP: usize = 512;
+/// A pose joins the trail when no kept one is this close (map units).
+const TRAIL_SPACING: f64 = 2.0;
+/// At most this many trail poses.
+const TRAIL_CAP: usize = 256;
 /// A point counts as seen free when this much short of where its rays
 /// stopped (map units).
 const SEEN_MARGIN: f64 = 0.5;
@@ -205,6 +210,14 @@ pub enum State {
         /// Steering side.
         side: Side,
     },
+    /// Driving the car path to a via point, having left the boundary
+    /// through a gap (`via.rs`).
+    Via {
+        /// Where this leg ends, world frame: Q, or T on the last leg.
+        target: Point,
+        /// Whether this is the last leg, Q to T.
+        last: bool,
+    },
 }
 
 /// The arc Bug algorithm.
@@ -223,8 +236,9 @@ pub struct ArcBug {
     memory: PointMemory,
     last_theta: Option<f64>,
     want_tentacles: bool,
-    /// The start pose: the body's footprint there is known free.
-    start: Option<Pose>,
+    /// Poses the car has been at, a few units apart, kept while near it:
+    /// the body's footprint at each is known free (the world is static).
+    trail: Vec<Pose>,
     /// Poses the sensor has looked from, a few units apart, kept while
     /// near the car ([`ArcBug::seen`]).
     viewpoints: Vec<Viewpoint>,
@@ -235,6 +249,8 @@ pub struct ArcBug {
     reversed: bool,
     /// Distance backed since the last new hit point or leave point.
     backed: f64,
+    /// Distance to drive before the next via search or via path check.
+    via_wait: f64,
 }
 
 /// A chosen motion with its mode and tentacle.
@@ -271,7 +287,7 @@ impl ArcBug {
             memory: PointMemory::spaced(MEMORY_SPACING),
             last_theta: None,
             want_tentacles: true,
-            start: None,
+            trail: Vec::new(),
             viewpoints: Vec::new(),
             leave: VisOrDist {
                 dist: DistBug {
@@ -281,6 +297,7 @@ impl ArcBug {
             },
             reversed: false,
             backed: 0.0,
+            via_wait: 0.0,
         }
     }
 
@@ -328,7 +345,7 @@ impl Algorithm for ArcBug {
 
     fn decide(&mut self, p: &Perception<'_>) -> Decision {
         let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
-        self.start.get_or_insert(p.pose);
+        self.walk(&p.pose);
         if let Some(scan) = p.scan {
             self.look_from(scan);
         }
@@ -344,10 +361,11 @@ impl Algorithm for ArcBug {
         for _ in 0..4 {
             let flow = match self.state {
                 State::GoToGoal => self.go_to_goal(&v, &mut events),
-                State::AvoidTurn => self.avoid_turn(&v),
+                State::AvoidTurn => self.avoid_turn(&v, &mut events),
                 State::Straight { travelled, target } => self.straight(&v, travelled, target, &mut events),
                 State::ApproachTurn { turned } => self.approach_turn(&v, turned, &mut events),
                 State::Reverse { travelled, side } => self.reverse(&v, travelled, side),
+                State::Via { target, last } => self.via(&v, target, last),
             };
             if let Some(c) = flow.apply(&mut self.state) {
                 choice = Some(c);
@@ -355,7 +373,7 @@ impl Algorithm for ArcBug {
             }
         }
         let mode = match self.state {
-            State::GoToGoal => Mode::GoToGoal,
+            State::GoToGoal | State::Via { .. } => Mode::GoToGoal,
             State::AvoidTurn | State::Reverse { .. } => Mode::AvoidTurn,
             State::Straight { .. } => Mode::Straight,
             State::ApproachTurn { .. } => Mode::ApproachTurn,
@@ -373,6 +391,7 @@ impl Algorithm for ArcBug {
         {
             self.backed -= distance;
         }
+        self.via_wait -= self.sizes.step;
         let mut decision = match guarded {
             _ if self.backed > REVERSE_BUDGET * self.sizes.real.length => Decision::finish(Outcome::Stuck),
             Some(c) => {

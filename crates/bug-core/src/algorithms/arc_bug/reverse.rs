@@ -114,17 +114,21 @@ impl ArcBug {
     /// Whether the planning body at the car-frame pose `at` lies where the
     /// car has seen free space: every sample of its outline on a ray of a
     /// kept scan short of where that ray stopped (`Viewpoint::sees`), or
-    /// inside the body's footprint at the start. The sensor is blind behind
-    /// the car, and an obstacle there that it has never seen must not be
-    /// backed into.
+    /// the matching sample of the real body's outline inside the footprint
+    /// of a pose of the trail (the car has been there). The sensor is blind
+    /// behind the car, and an obstacle there that it has never seen must
+    /// not be backed into.
     pub(super) fn seen(&self, v: &View<'_>, at: &Pose) -> bool {
-        let Some(start) = self.start else {
-            return false;
-        };
         let s = &self.sizes;
         let visible = |q: Point| self.viewpoints.iter().any(|vp| vp.sees(q));
         let (hl, hw) = (s.plan.length / 2.0, s.plan.width / 2.0);
         let (rl, rw) = (s.real.length / 2.0, s.real.width / 2.0);
+        let been = |q: Point| {
+            self.trail.iter().any(|t| {
+                let p = t.to_local(q);
+                libm::fabs(p.x) <= rl && libm::fabs(p.y) <= rw
+            })
+        };
         let world = Pose::new(v.pose.x, v.pose.y, v.pose.theta).to_world(at.position());
         let pose = Pose::new(world.x, world.y, v.pose.theta + at.theta);
         let nx = libm::ceil(2.0 * hl / REVERSE_SAMPLE) as usize;
@@ -138,9 +142,8 @@ impl ArcBug {
             [Point::new(hl, y), Point::new(-hl, y)]
         });
         along.chain(across).all(|q| {
-            let w = pose.to_world(q);
-            let p = start.to_local(w);
-            (libm::fabs(p.x) <= rl && libm::fabs(p.y) <= rw) || visible(w)
+            let real = Point::new(q.x * rl / hl, q.y * rw / hw);
+            visible(pose.to_world(q)) || been(pose.to_world(real))
         })
     }
 

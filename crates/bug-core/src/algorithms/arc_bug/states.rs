@@ -125,7 +125,7 @@ impl ArcBug {
         self.want_tentacles = free < path.min(s.lookahead) || v.outer.hit || !path.is_finite();
         if self.blocked(v, motion, path) {
             self.hit(v, events);
-            return Transition::Enter(State::AvoidTurn);
+            return self.try_via(v, events).unwrap_or(Transition::Enter(State::AvoidTurn));
         }
         let choice = Choice {
             motion,
@@ -135,10 +135,13 @@ impl ArcBug {
         Transition::Act(choice, State::GoToGoal)
     }
 
-    pub(super) fn avoid_turn(&mut self, v: &View<'_>) -> Flow {
+    pub(super) fn avoid_turn(&mut self, v: &View<'_>, events: &mut Vec<Event>) -> Flow {
         let Some(c) = self.circuit else {
             return Transition::Enter(State::GoToGoal);
         };
+        if let Some(flow) = self.try_via(v, events) {
+            return flow;
+        }
         self.want_tentacles = true;
         let ahead = self.straight_free(&v.local, self.sizes.lookahead);
         let straight = Motion::Straight {
@@ -160,6 +163,9 @@ impl ArcBug {
     pub(super) fn straight(&mut self, v: &View<'_>, travelled: f64, target: f64, events: &mut Vec<Event>) -> Flow {
         if self.leave_holds(v) {
             return self.leave(v, events);
+        }
+        if let Some(flow) = self.try_via(v, events) {
+            return flow;
         }
         let s = &self.sizes;
         let free = self.straight_free(&v.local, s.lookahead);
@@ -185,6 +191,9 @@ impl ArcBug {
         };
         if self.leave_holds(v) {
             return self.leave(v, events);
+        }
+        if let Some(flow) = self.try_via(v, events) {
+            return flow;
         }
         self.want_tentacles = true;
         let ahead = self.straight_free(&v.local, self.sizes.lookahead);

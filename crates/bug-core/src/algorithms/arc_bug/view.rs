@@ -7,6 +7,7 @@ use alloc::vec::Vec;
 use crate::action::Perception;
 use crate::antenna::AntennaReading;
 use crate::geom::{Point, Pose};
+use crate::maxrange::Scan;
 use crate::tentacle::{TentaclePrediction, TentacleSet};
 
 use super::{ArcBug, INNER, OUTER};
@@ -23,6 +24,8 @@ pub(super) struct View<'a> {
     pub(super) outer: AntennaReading,
     pub(super) predictions: &'a [TentaclePrediction],
     pub(super) set: &'a TentacleSet,
+    /// This cycle's scan, if any.
+    pub(super) scan: Option<&'a Scan>,
 }
 
 impl ArcBug {
@@ -59,6 +62,7 @@ impl ArcBug {
             outer: reading(OUTER),
             predictions: p.tentacles,
             set: p.tentacle_set,
+            scan: p.scan,
         }
     }
 }

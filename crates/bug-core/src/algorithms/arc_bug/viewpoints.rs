@@ -6,7 +6,7 @@ use alloc::vec::Vec;
 use crate::geom::{Point, Pose, distance, vector_heading, wrap_angle};
 use crate::maxrange::Scan;
 
-use super::{ArcBug, SEEN_MARGIN, VIEWPOINT_CAP, VIEWPOINT_SPACING, VIEWPOINT_TURN};
+use super::{ArcBug, SEEN_MARGIN, TRAIL_CAP, TRAIL_SPACING, VIEWPOINT_CAP, VIEWPOINT_SPACING, VIEWPOINT_TURN};
 
 /// One scan kept for [`ArcBug::seen`]: where it was taken from and how far
 /// each ray went, so the space each ray crossed is known to be free.
@@ -63,6 +63,26 @@ impl ArcBug {
         if self.viewpoints.len() > VIEWPOINT_CAP {
             let excess = self.viewpoints.len() - VIEWPOINT_CAP;
             self.viewpoints.drain(..excess);
+        }
+    }
+
+    /// Keeps `pose` on the trail unless a kept pose is near; drops those
+    /// too far to matter for backing up.
+    pub(super) fn walk(&mut self, pose: &Pose) {
+        let far = self.sizes.sensor_range + self.sizes.plan.half_diagonal() + self.sizes.slack;
+        let first = self.trail.is_empty();
+        self.trail.retain(|t| distance(t.position(), pose.position()) <= far);
+        if first
+            || self
+                .trail
+                .iter()
+                .all(|t| distance(t.position(), pose.position()) >= TRAIL_SPACING)
+        {
+            self.trail.push(*pose);
+        }
+        if self.trail.len() > TRAIL_CAP {
+            let excess = self.trail.len() - TRAIL_CAP;
+            self.trail.drain(..excess);
         }
     }
 }
