@@ -4,7 +4,9 @@
 //! a wall nearer than `turn_room`; a real car then backs up. When no avoid
 //! tentacle passes, there is no room ahead, and the freest forward motion
 //! has less than `turn_room` free, the avoid-turn becomes a multi-point
-//! turn (`ArcBug::manoeuvre`): forward on the tightest circle away from the
+//! turn (`ArcBug::manoeuvre`; with `turn_room` free it drives the freest
+//! motion instead, or, nearer a wall than the rear of a turn swings out,
+//! the one that moves it off, `ArcBug::roomy_escape`): forward on the tightest circle away from the
 //! obstacle side while the body has δ = 2·step + 1 free along it, then
 //! [`State::Reverse`]: backwards on the tightest circle (radius R_min, the
 //! steering toward the obstacle side, so the nose swings away from it)
@@ -32,7 +34,9 @@ use crate::algorithms::Transition;
 
 impl ArcBug {
     /// No avoid tentacle passes and there is no room ahead: the freest
-    /// motion while it has room to turn (`turn_room`), else a multi-point
+    /// motion while it has room to turn (`turn_room`) — when the body is
+    /// within `swing_room` of a point, the one of those that moves it off
+    /// ([`ArcBug::roomy_escape`]) — else a multi-point
     /// turn — forward on the tightest circle away from the obstacle side `follow`
     /// while the body has `slack` free along it, then back on the tightest
     /// circle steered toward that side ([`State::Reverse`]), alternating.
@@ -40,6 +44,10 @@ impl ArcBug {
         let s = &self.sizes;
         let (free, escape) = self.escape_free(v, Mode::AvoidTurn);
         if free >= s.turn_room {
+            let escape = match self.hugging(v) {
+                true => self.roomy_escape(v, Mode::AvoidTurn).unwrap_or(escape),
+                false => escape,
+            };
             return Transition::Act(escape, State::AvoidTurn);
         }
         let forward = self.arc(follow.opposite(), s.r_min, Mode::AvoidTurn, None);

@@ -25,7 +25,7 @@ use alloc::vec::Vec;
 use crate::action::Mode;
 use crate::drive::{Motion, drive};
 use crate::geom::{Point, Pose, Side};
-use crate::tentacle::free_length_local;
+use crate::tentacle::{Tentacle, free_length_local};
 
 use super::geometry::car_path_to_point;
 use super::{ArcBug, Choice, View};
@@ -181,23 +181,72 @@ impl ArcBug {
 
     /// [`ArcBug::escape`] with its free length.
     pub(super) fn escape_free(&self, v: &View<'_>, mode: Mode) -> (f64, Choice) {
-        let mut best = (
-            self.straight_free(&v.local, self.sizes.horizon),
-            self.straight_choice(mode),
-        );
-        for (i, (pred, t)) in v.predictions.iter().zip(&v.set.tentacles).enumerate() {
-            let free = pred.free_length.min(free_length_local(
-                &v.remembered,
-                t,
-                self.sizes.spacing,
-                self.sizes.horizon,
-                &self.sizes.plan,
-            ));
-            if free > best.0 {
-                best = (free, self.arc(t.side, t.radius, mode, Some(i)));
-            }
-        }
-        best
+        self.escapes(v, mode)
+            .into_iter()
+            .fold(None, |best: Option<(f64, Choice)>, (free, c)| match best {
+                Some(b) if free <= b.0 => Some(b),
+                _ => Some((free, c)),
+            })
+            .unwrap_or((0.0, self.straight_choice(mode)))
+    }
+
+    /// The straight line and every tentacle, each with its free length
+    /// (straight first, then the tentacles in set order).
+    fn escapes(&self, v: &View<'_>, mode: Mode) -> Vec<(f64, Choice)> {
+        let s = &self.sizes;
+        let straight = (self.straight_free(&v.local, s.horizon), self.straight_choice(mode));
+        let arcs = v
+            .predictions
+            .iter()
+            .zip(&v.set.tentacles)
+            .enumerate()
+            .map(|(i, (pred, t))| {
+                let free = pred
+                    .free_length
+                    .min(free_length_local(&v.remembered, t, s.spacing, s.horizon, &s.plan));
+                (free, self.arc(t.side, t.radius, mode, Some(i)))
+            });
+        core::iter::once(straight).chain(arcs).collect()
+    }
+
+    /// Whether the real body is nearer than `swing_room` to a sensed or
+    /// remembered point: too near for the rear of a turn away to pass.
+    pub(super) fn hugging(&self, v: &View<'_>) -> bool {
+        let s = &self.sizes;
+        v.local.iter().any(|&p| s.real.distance_local(p) < s.swing_room)
+    }
+
+    /// The escape of a manoeuvre with room to turn while
+    /// [`hugging`](ArcBug::hugging): among the motions free for
+    /// `turn_room`, the one after which (`turn_room` along it) the real
+    /// body is farthest from every point, that distance counted only up to
+    /// `swing_room`; among equals, the freest ([`ArcBug::escape_free`]).
+    /// The freest motion alone runs nearly parallel to a wall at the
+    /// planning margin and closes in on it (u_trap at step 0.02: along the
+    /// top border, 0.25 off it, where the rear of the turn toward T swings
+    /// 1.56 out and no turn passes); this one moves the car off the wall
+    /// while the way allows.
+    pub(super) fn roomy_escape(&self, v: &View<'_>, mode: Mode) -> Option<Choice> {
+        let s = &self.sizes;
+        let room = |m: Motion| {
+            let end = match m {
+                Motion::Arc { side, radius, .. } => Tentacle::pose_at(side, radius, s.turn_room),
+                _ => Pose::new(s.turn_room, 0.0, 0.0),
+            };
+            v.local
+                .iter()
+                .map(|&p| s.real.distance_local(end.to_local(p)))
+                .fold(s.swing_room, f64::min)
+        };
+        self.escapes(v, mode)
+            .into_iter()
+            .filter(|&(free, _)| free >= s.turn_room)
+            .map(|(free, c)| (room(c.motion), free, c))
+            .fold(None, |best: Option<(f64, f64, Choice)>, (r, free, c)| match best {
+                Some(b) if r < b.0 || (r == b.0 && free <= b.1) => Some(b),
+                _ => Some((r, free, c)),
+            })
+            .map(|(_, _, c)| c)
     }
 
     /// Whether the guard body, one step along `motion`, holds no point.

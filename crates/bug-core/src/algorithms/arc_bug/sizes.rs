@@ -18,6 +18,7 @@ pub(super) struct Sizes {
     pub(super) plan: Body,
     pub(super) guard: Body,
     pub(super) turn_room: f64,
+    pub(super) swing_room: f64,
     pub(super) slack: f64,
     pub(super) reserve: f64,
     pub(super) horizon: f64,
@@ -52,6 +53,9 @@ impl Sizes {
             plan,
             guard: grow(GUARD_MARGIN),
             turn_room: libm::sqrt(outer * outer + hl * hl) - hl,
+            // How far the planning body's rear swings out on the tightest
+            // turn, (L/2)²/(2·(R + W/2)) to first order, plus the margin.
+            swing_room: hl * hl / (2.0 * outer) + PLAN_MARGIN + 2.0 * p.step + 1.0,
             slack: 2.0 * p.step + 1.0,
             reserve: 2.0 * p.step + p.tentacle_spacing,
             horizon: p.tentacle_length,
