@@ -8,8 +8,11 @@
 //! ring (`Family::Boxed`) never end in the goal, and end `unreachable` on
 //! all but at most one map.
 //!
-//! Arc Bug's shares are not asserted here yet: it has not been fixed for
-//! doorways (issue 12 stays open for it).
+//! Arc Bug's shares are asserted at the level it reaches today (measured,
+//! not the issue's target): issue 12's 95 % goal over the reachable runs
+//! is not met yet, and it still ends `stuck` and falsely `unreachable` on
+//! some maps, so issue 12 stays open for it. The floors and ceilings pin
+//! today's level so that a change that loses ground shows.
 
 use bug_core::prelude::*;
 use bug_core::reach::{Reachable, reach_scenario};
@@ -21,6 +24,7 @@ use bug_tests::run;
 #[derive(Debug, Default)]
 struct Shares {
     reachable: usize,
+    goal: usize,
     goal_reachable: usize,
     false_unreachable: usize,
     stuck: usize,
@@ -35,6 +39,7 @@ fn shares(family: Family, kind: AlgorithmKind) -> Shares {
         assert_no_overlap(&r.scenario.map, &r.trace, &r.scenario.params);
         let yes = verdict == Reachable::Yes;
         s.reachable += usize::from(yes);
+        s.goal += usize::from(r.report.outcome == Outcome::Goal);
         s.goal_reachable += usize::from(yes && r.report.outcome == Outcome::Goal);
         s.false_unreachable += usize::from(yes && r.report.outcome == Outcome::Unreachable);
         s.stuck += usize::from(r.report.outcome == Outcome::Stuck);
@@ -90,4 +95,56 @@ fn a_boxed_goal_ends_unreachable_on_every_map() {
     // Issue 12 asks for 100 %; 99 is what the algorithm reaches today (the
     // one step limit is a ring pressed against the map's border).
     assert!(wrong.len() <= 1, "step limit instead of unreachable on seeds {wrong:?}");
+}
+
+/// Arc Bug's level on `family` as measured (step 1, 100 maps): at least
+/// `goal` runs end in the goal, at most `stuck` end stuck and at most
+/// `false_unreachable` reachable runs end unreachable.
+fn assert_arc(family: Family, goal: usize, stuck: usize, false_unreachable: usize) {
+    let s = shares(family, AlgorithmKind::ArcBug);
+    let name = family.name();
+    assert!(s.goal >= goal, "{name}: goal on {} maps, was {goal}: {s:?}", s.goal);
+    assert!(
+        s.stuck <= stuck,
+        "{name}: stuck on {} maps, was {stuck}: {s:?}",
+        s.stuck
+    );
+    assert!(
+        s.false_unreachable <= false_unreachable,
+        "{name}: false unreachable on {} maps, was {false_unreachable}: {s:?}",
+        s.false_unreachable
+    );
+}
+
+// Measured with the via-point leave and the roomy manoeuvre escape; the
+// issue's 95 % over the reachable maps is not met yet (80, 89 and 60 of
+// 100 reachable maps). Every doorway, rectangle and room map is reachable.
+
+#[test]
+fn arc_bug_passes_most_doorways() {
+    assert_arc(Family::Doorway, 80, 6, 14);
+}
+
+#[test]
+fn arc_bug_crosses_most_random_rectangles() {
+    assert_arc(Family::Rectangles, 89, 8, 3);
+}
+
+#[test]
+fn arc_bug_goes_from_room_to_room_on_most_maps() {
+    assert_arc(Family::Rooms, 60, 18, 22);
+}
+
+#[test]
+fn arc_bug_threads_the_slit_on_most_maps() {
+    // Reach answers unsure on every slit map: count goals over all 100.
+    assert_arc(Family::Slit, 58, 3, 0);
+}
+
+#[test]
+fn arc_bug_never_reaches_a_boxed_goal() {
+    // 78 of 100 end unreachable today, the rest stuck (issue 12 asks 100 %).
+    let s = shares(Family::Boxed, AlgorithmKind::ArcBug);
+    assert_eq!(s.goal, 0, "{s:?}");
+    assert!(s.stuck <= 22, "boxed: stuck on {} maps, was 22: {s:?}", s.stuck);
 }
