@@ -81,7 +81,9 @@
 //! Both come within a bounded number of steps of a lap. A hit no closer to
 //! T than the H of the circuit last left resumes that circuit (same H and
 //! turning), so leaving and hitting again without progress counts toward
-//! the same lap. `stuck` only when neither a forward motion nor a reversing
+//! the same lap; a return to H closes it only after the car has gone twice
+//! the radius away again since the resumption, so the leave's own drive
+//! back to near H is not taken for a lap. `stuck` only when neither a forward motion nor a reversing
 //! step passes the guard, or when the car has backed up 20 car lengths
 //! (`REVERSE_BUDGET`) since the last new H or L: a dead end that backing
 //! up cannot solve (multi-point turns that get it nowhere, e.g. a car

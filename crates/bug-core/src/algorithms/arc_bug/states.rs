@@ -29,14 +29,21 @@ impl ArcBug {
     /// Starts a boundary following at X: hit point H and the obstacle side.
     /// A hit no closer to T than the H of the circuit last left resumes that
     /// circuit instead (same H, its turning kept), so leaving and hitting
-    /// again without progress cannot go on for ever.
+    /// again without progress cannot go on for ever. The resumed circuit
+    /// must go away from H again before coming back closes its lap: a
+    /// pursuit arc that swung back to near H is no lap round anything
+    /// (den312d #44 ended `unreachable` so, with T reachable).
     pub(super) fn hit(&mut self, v: &View<'_>, events: &mut Vec<Event>) {
         let x = v.pose.position();
         let d = distance(x, v.goal);
         let follow = self.follow_side(v, None);
         match self.left.take() {
             Some(c) if d >= c.hit_distance - self.sizes.leave_margin => {
-                self.circuit = Some(Circuit { obstacle: follow, ..c });
+                self.circuit = Some(Circuit {
+                    obstacle: follow,
+                    went_away: false,
+                    ..c
+                });
             }
             _ => {
                 self.circuit = Some(Circuit::new(x, v.goal, follow));
