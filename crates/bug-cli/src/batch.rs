@@ -42,9 +42,10 @@ mod toml_list;
 use resume::{Interrupt, Previous};
 use toml_list::toml_problems;
 
-/// Arguments of `bugsim batch`.
+/// What a batch runs, shared by `bugsim batch` and `bugsim study`: the
+/// scenarios, the algorithms, the parameters and the workers.
 #[derive(Debug, Args)]
-pub struct BatchArgs {
+pub struct PlanArgs {
     /// Moving AI scenario file (repeatable); every problem in it is a scenario.
     #[arg(long)]
     pub scen: Vec<PathBuf>,
@@ -60,7 +61,8 @@ pub struct BatchArgs {
     /// TOML scenario list (maps, starts, goals); see docs/cli.md.
     #[arg(long)]
     pub scenarios: Vec<PathBuf>,
-    /// Algorithm (repeatable; `all` or none: every Bug algorithm).
+    /// Algorithm (repeatable or comma separated). `all` or none: batch runs
+    /// every Bug algorithm, study every algorithm (go-to-goal too).
     #[arg(long)]
     pub algo: Vec<String>,
     /// World units per map cell: auto (the car fits in one cell; default for
@@ -81,6 +83,14 @@ pub struct BatchArgs {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+}
+
+/// Arguments of `bugsim batch`.
+#[derive(Debug, Args)]
+pub struct BatchArgs {
+    // The scenarios, algorithms, parameters and workers.
+    #[command(flatten)]
+    pub plan: PlanArgs,
     /// Run only shard I of N (0 ≤ I < N), e.g. --shard 0/4.
     #[arg(long)]
     pub shard: Option<String>,
@@ -107,7 +117,7 @@ fn even_sample(n: usize, limit: Option<usize>) -> Vec<usize> {
     }
 }
 
-fn scen_problems(args: &BatchArgs, params: &Params, cache: &mut MapCache) -> Result<Vec<Problem>> {
+fn scen_problems(args: &PlanArgs, params: &Params, cache: &mut MapCache) -> Result<Vec<Problem>> {
     let mut out = Vec::new();
     for scen in &args.scen {
         let file = load_scen(scen).map_err(|e| anyhow!("{e}"))?;
@@ -139,22 +149,36 @@ fn parse_shard(s: &str) -> Result<(usize, usize)> {
     Ok((i, n))
 }
 
+/// The algorithms `names` ask for, in their order and each once (every
+/// name may be a comma list); `all`, or no name at all, gives `all`.
+pub fn named_algorithms(names: &[String], all: &[AlgorithmKind]) -> Result<Vec<AlgorithmKind>> {
+    let names: Vec<&str> = names.iter().flat_map(|n| n.split(',')).map(str::trim).collect();
+    if names.is_empty() || names.contains(&"all") {
+        return Ok(all.to_vec());
+    }
+    let mut out = Vec::new();
+    for name in names {
+        let kind = parse_algorithm(name)?;
+        if !out.contains(&kind) {
+            out.push(kind);
+        }
+    }
+    Ok(out)
+}
+
 /// The algorithms to run: those named, else (or for `all`) every one but
 /// go-to-goal (when there are others).
 pub fn chosen_algorithms(names: &[String]) -> Result<Vec<AlgorithmKind>> {
-    if names.is_empty() || names.iter().any(|n| n == "all") {
-        let bugs: Vec<AlgorithmKind> = AlgorithmKind::ALL
-            .iter()
-            .copied()
-            .filter(|k| *k != AlgorithmKind::GoToGoal)
-            .collect();
-        return Ok(if bugs.is_empty() {
-            AlgorithmKind::ALL.to_vec()
-        } else {
-            bugs
-        });
+    let bugs: Vec<AlgorithmKind> = AlgorithmKind::ALL
+        .iter()
+        .copied()
+        .filter(|k| *k != AlgorithmKind::GoToGoal)
+        .collect();
+    if bugs.is_empty() {
+        named_algorithms(names, AlgorithmKind::ALL)
+    } else {
+        named_algorithms(names, &bugs)
     }
-    names.iter().map(|n| parse_algorithm(n)).collect()
 }
 
 /// The length a problem's step limit scales with: its optimal length when
@@ -268,82 +292,150 @@ pub fn run_one(p: &Problem, kind: AlgorithmKind, params: &Params, factor: f64) -
     }
 }
 
-/// Batch parameters: the patent defaults with step 1.0, then the file and `--set`s.
-fn batch_params(args: &BatchArgs) -> Result<Params> {
-    let mut sets = vec![String::from("step=1.0")];
-    sets.extend(args.sets.iter().cloned());
-    load_params(args.params.as_deref(), &sets)
+/// A batch ready to run: its problems, its algorithms, the parameters and
+/// the workers, checked and loaded before any run starts.
+#[derive(Debug)]
+pub struct Plan {
+    /// The scenarios, in input order.
+    pub problems: Vec<Problem>,
+    /// The algorithms, in the order asked for.
+    pub algorithms: Vec<AlgorithmKind>,
+    /// Every run: (index into `problems`, algorithm), problem-major.
+    pub runs: Vec<(usize, AlgorithmKind)>,
+    /// The parameters of every run.
+    pub params: Params,
+    /// Worker threads.
+    pub jobs: usize,
+    /// `--limit-factor`.
+    pub limit_factor: f64,
 }
 
-/// Runs `bugsim batch`.
-pub fn execute(args: &BatchArgs) -> Result<()> {
-    if args.scen.is_empty() && args.scenarios.is_empty() {
-        bail!("batch: give --scen FILE or --scenarios FILE.toml");
-    }
-    if !(args.limit_factor.is_finite() && args.limit_factor >= 0.0) {
-        bail!("--limit-factor {}: must be a non-negative number", args.limit_factor);
-    }
-    check_outputs(&[("--csv", args.csv.as_deref()), ("--jsonl", args.jsonl.as_deref())])?;
-    let algorithms = chosen_algorithms(&args.algo)?;
-    let params = batch_params(args)?;
-    let jobs = match args.jobs {
-        Some(0) => bail!("--jobs 0: must be at least 1"),
-        Some(n) => n,
-        None => std::thread::available_parallelism().map_or(1, usize::from),
-    };
-    let mut cache = MapCache::default();
-    let mut problems = scen_problems(args, &params, &mut cache)?;
-    for path in &args.scenarios {
-        problems.extend(toml_problems(path, args, &params, &mut cache)?);
-    }
-    if let Some(s) = &args.shard {
-        let (i, n) = parse_shard(s)?;
-        let len = problems.len();
-        problems = problems.drain(i * len / n..(i + 1) * len / n).collect();
-    }
-    let runs: Vec<(usize, AlgorithmKind)> = (0..problems.len())
-        .flat_map(|i| algorithms.iter().map(move |&k| (i, k)))
-        .collect();
-    let reaches: Vec<OnceLock<Option<ReachReport>>> = problems.iter().map(|_| OnceLock::new()).collect();
-    let bar = if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(runs.len() as u64);
-        if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}") {
-            bar.set_style(style);
+impl PlanArgs {
+    /// The checks that need no file: some scenario source, a sound
+    /// `--limit-factor` and `--jobs`. `command` names the subcommand in the
+    /// message.
+    pub fn check(&self, command: &str) -> Result<()> {
+        if self.scen.is_empty() && self.scenarios.is_empty() {
+            bail!("{command}: give --scen FILE or --scenarios FILE.toml");
         }
-        Some(bar)
-    } else {
-        None
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .context("starting the worker threads")?;
-    let previous = if args.resume {
-        args.csv.as_deref().map(Previous::read).transpose()?.unwrap_or_default()
-    } else {
-        Previous::default()
-    };
-    let interrupt = Interrupt::install()?;
-    let t0 = Instant::now();
-    // Per run: `None` not run (interrupted), `Some(None)` kept from the
-    // earlier CSV, `Some(Some(row))` run now.
-    let done = run_scheduled_until(&pool, &runs, &problems, interrupt.flag(), |r| {
-        let (i, k) = runs[r];
-        let p = &problems[i];
-        let row = previous.line(&p.id, k.name()).is_none().then(|| {
-            let reach = *reaches[i].get_or_init(|| p.reach(&params));
-            run_one(p, k, &params, args.limit_factor).with_reach(reach.as_ref())
+        if !(self.limit_factor.is_finite() && self.limit_factor >= 0.0) {
+            bail!("--limit-factor {}: must be a non-negative number", self.limit_factor);
+        }
+        if self.jobs == Some(0) {
+            bail!("--jobs 0: must be at least 1");
+        }
+        Ok(())
+    }
+
+    /// Batch parameters: the patent defaults with step 1.0, then the file
+    /// and `--set`s.
+    fn params(&self) -> Result<Params> {
+        let mut sets = vec![String::from("step=1.0")];
+        sets.extend(self.sets.iter().cloned());
+        load_params(self.params.as_deref(), &sets)
+    }
+
+    /// Loads the parameters, the maps and the problems (only shard `I/N`'s
+    /// when given) and lists the runs of `algorithms` on them.
+    pub fn plan(&self, algorithms: Vec<AlgorithmKind>, shard: Option<(usize, usize)>) -> Result<Plan> {
+        let params = self.params()?;
+        let jobs = self
+            .jobs
+            .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, usize::from));
+        let mut cache = MapCache::default();
+        let mut problems = scen_problems(self, &params, &mut cache)?;
+        for path in &self.scenarios {
+            problems.extend(toml_problems(path, self, &params, &mut cache)?);
+        }
+        if let Some((i, n)) = shard {
+            let len = problems.len();
+            problems = problems.drain(i * len / n..(i + 1) * len / n).collect();
+        }
+        let runs: Vec<(usize, AlgorithmKind)> = (0..problems.len())
+            .flat_map(|i| algorithms.iter().map(move |&k| (i, k)))
+            .collect();
+        Ok(Plan {
+            problems,
+            algorithms,
+            runs,
+            params,
+            jobs,
+            limit_factor: self.limit_factor,
+        })
+    }
+}
+
+/// What became of each run of a [`Plan`], in the order of its runs:
+/// `None` not run (interrupted), `Some(None)` kept from an earlier CSV,
+/// `Some(Some(row))` run now.
+type Done = Vec<Option<Option<Row>>>;
+
+impl Plan {
+    /// Runs every run on `jobs` threads; the rows in the order of `runs`
+    /// and the wall time in seconds.
+    pub fn run_all(&self) -> Result<(Vec<Row>, f64)> {
+        let (done, wall) = self.run_until(&Previous::default(), &AtomicBool::new(false))?;
+        let rows = done
+            .into_iter()
+            .map(Option::flatten)
+            .collect::<Option<Vec<Row>>>()
+            .context("a worker ended without reporting its run")?;
+        Ok((rows, wall))
+    }
+
+    /// Runs the runs `previous` does not hold until `stop` is set, with a
+    /// progress bar on a terminal; what became of each run and the wall
+    /// time in seconds.
+    fn run_until(&self, previous: &Previous, stop: &AtomicBool) -> Result<(Done, f64)> {
+        let reaches: Vec<OnceLock<Option<ReachReport>>> = self.problems.iter().map(|_| OnceLock::new()).collect();
+        let bar = if std::io::stderr().is_terminal() {
+            let bar = ProgressBar::new(self.runs.len() as u64);
+            if let Ok(style) = ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}") {
+                bar.set_style(style);
+            }
+            Some(bar)
+        } else {
+            None
+        };
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.jobs)
+            .build()
+            .context("starting the worker threads")?;
+        let t0 = Instant::now();
+        let done = run_scheduled_until(&pool, &self.runs, &self.problems, stop, |r| {
+            let (i, k) = self.runs[r];
+            let p = &self.problems[i];
+            let row = previous.line(&p.id, k.name()).is_none().then(|| {
+                let reach = *reaches[i].get_or_init(|| p.reach(&self.params));
+                run_one(p, k, &self.params, self.limit_factor).with_reach(reach.as_ref())
+            });
+            if let Some(b) = &bar {
+                b.inc(1);
+            }
+            row
         });
-        if let Some(b) = &bar {
-            b.inc(1);
+        let wall = t0.elapsed().as_secs_f64();
+        if let Some(b) = bar {
+            b.finish_and_clear();
         }
-        row
-    });
-    let wall = t0.elapsed().as_secs_f64();
-    if let Some(b) = bar {
-        b.finish_and_clear();
+        Ok((done, wall))
     }
-    let rows: Vec<Row> = done.iter().flatten().flatten().cloned().collect();
+
+    /// The maps and their world units per cell, each once: `arena.map x39, …`.
+    pub fn scales(&self) -> String {
+        let mut scales: Vec<String> = Vec::new();
+        for p in &self.problems {
+            let s = format!("{} x{}", p.map_name, p.map.cell_size());
+            if !scales.contains(&s) {
+                scales.push(s);
+            }
+        }
+        scales.join(", ")
+    }
+}
+
+/// Prints one line per `error` row on stderr.
+pub fn report_errors(rows: &[Row]) {
     for r in rows.iter().filter(|r| r.outcome == "error") {
         eprintln!(
             "bugsim: {} ({}): error: {}",
@@ -352,14 +444,32 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
             r.message.as_deref().unwrap_or("")
         );
     }
+}
+
+/// Runs `bugsim batch`.
+pub fn execute(args: &BatchArgs) -> Result<()> {
+    args.plan.check("batch")?;
+    check_outputs(&[("--csv", args.csv.as_deref()), ("--jsonl", args.jsonl.as_deref())])?;
+    let algorithms = chosen_algorithms(&args.plan.algo)?;
+    let shard = args.shard.as_deref().map(parse_shard).transpose()?;
+    let plan = args.plan.plan(algorithms, shard)?;
+    let previous = if args.resume {
+        args.csv.as_deref().map(Previous::read).transpose()?.unwrap_or_default()
+    } else {
+        Previous::default()
+    };
+    let interrupt = Interrupt::install()?;
+    let (done, wall) = plan.run_until(&previous, interrupt.flag())?;
+    let rows: Vec<Row> = done.iter().flatten().flatten().cloned().collect();
+    report_errors(&rows);
     if let Some(path) = &args.csv {
-        write_text(path, &merged_csv(&runs, &problems, &done, &previous))?;
+        write_text(path, &merged_csv(&plan.runs, &plan.problems, &done, &previous))?;
     }
     if let Some(path) = &args.jsonl {
         write_text(path, &to_jsonl(&rows)?)?;
     }
     let finished = done.iter().filter(|d| d.is_some()).count();
-    if interrupt.requested() && finished < runs.len() {
+    if interrupt.requested() && finished < plan.runs.len() {
         let resume = match &args.csv {
             Some(csv) => format!(
                 "{} holds the finished rows; run the same command with --resume to do the rest",
@@ -367,25 +477,19 @@ pub fn execute(args: &BatchArgs) -> Result<()> {
             ),
             None => String::from("give --csv FILE to keep the finished rows and --resume to go on"),
         };
-        bail!("interrupted after {finished} of {} runs; {resume}", runs.len());
-    }
-    let mut scales: Vec<String> = Vec::new();
-    for p in &problems {
-        let s = format!("{} x{}", p.map_name, p.map.cell_size());
-        if !scales.contains(&s) {
-            scales.push(s);
-        }
+        bail!("interrupted after {finished} of {} runs; {resume}", plan.runs.len());
     }
     if args.resume {
         println!("--resume: {} rows kept from the earlier CSV", previous.len());
     }
     println!(
-        "{} runs of {} scenarios in {wall:.2} s on {jobs} thread(s); world units per cell: {}",
+        "{} runs of {} scenarios in {wall:.2} s on {} thread(s); world units per cell: {}",
         rows.len(),
-        problems.len(),
-        scales.join(", ")
+        plan.problems.len(),
+        plan.jobs,
+        plan.scales()
     );
-    let names: Vec<&str> = algorithms.iter().map(|k| k.name()).collect();
+    let names: Vec<&str> = plan.algorithms.iter().map(|k| k.name()).collect();
     print!("{}", summary(&rows, &names));
     let errors = rows.iter().filter(|r| r.outcome == "error").count();
     if args.strict && errors > 0 {

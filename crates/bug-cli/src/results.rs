@@ -158,6 +158,17 @@ fn csv_field(s: &str) -> String {
     }
 }
 
+/// The rows as CSV: the [`COLUMNS`] header, then one line per row.
+pub fn to_csv(rows: &[Row]) -> String {
+    let mut s = String::from(COLUMNS);
+    s.push('\n');
+    for r in rows {
+        s.push_str(&r.csv());
+        s.push('\n');
+    }
+    s
+}
+
 /// The rows as JSON lines.
 pub fn to_jsonl(rows: &[Row]) -> serde_json::Result<String> {
     let mut s = String::new();

@@ -96,7 +96,7 @@ impl View {
 }
 
 /// Escapes text for an XML attribute or element.
-fn xml_escape(s: &str) -> String {
+pub fn xml_escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")

@@ -9,7 +9,7 @@ use bug_core::number::Short;
 use bug_core::params::Range;
 use bug_core::prelude::*;
 
-use super::BatchArgs;
+use super::PlanArgs;
 use crate::common::{Scale, file_name};
 use crate::scenario::{MapCache, Problem};
 
@@ -36,7 +36,7 @@ struct TomlFile {
 
 pub(super) fn toml_problems(
     path: &Path,
-    args: &BatchArgs,
+    args: &PlanArgs,
     params: &Params,
     cache: &mut MapCache,
 ) -> Result<Vec<Problem>> {
