@@ -18,6 +18,7 @@ mod results;
 mod run;
 mod scans;
 mod scenario;
+mod study;
 mod svg;
 
 use std::process::ExitCode;
@@ -42,6 +43,9 @@ enum Command {
     Batch(batch::BatchArgs),
     /// Run one scenario and draw it: SVG with a legend, PNG, animated GIF.
     Render(render::RenderArgs),
+    /// The comparison study: every algorithm on every scenario; a Markdown
+    /// report, figures and the rows in --out.
+    Study(study::StudyArgs),
     /// Every algorithm on the default map; pictures into ./bugsim-demo/.
     Demo(demo::DemoArgs),
     /// Throughput figures: rays, steps and runs per second.
@@ -150,6 +154,7 @@ fn main() -> ExitCode {
         Command::Run(args) => run::execute(args),
         Command::Batch(args) => batch::execute(args),
         Command::Render(args) => render::execute(args),
+        Command::Study(args) => study::execute(args),
         Command::Demo(args) => demo::execute(args),
         Command::Bench(args) => bench::execute(args),
         Command::Hil(args) => hil::execute(args),
