@@ -19,3 +19,4 @@ mod map_cmd;
 mod online;
 mod run_render;
 mod scans;
+mod study;
