@@ -15,6 +15,10 @@
 //! scenario: up to ~0.2 s on a 1024² map, so it runs in the pool, not
 //! serially before it), and fills every row's `reachable` and
 //! `optimal_body`.
+//!
+//! What to run ([`PlanArgs`], loaded into a [`Plan`]) is shared with
+//! `bugsim study`, which runs a plan through the same [`Plan::run_all`] and
+//! writes its own files.
 
 use core::panic::AssertUnwindSafe;
 use core::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
