@@ -35,9 +35,11 @@ pub struct BoxStats {
     pub median: f64,
     /// Third quartile (the box's top).
     pub q3: f64,
-    /// The smallest value at or above `q1 − 1.5·IQR` (lower whisker end).
+    /// The smallest value at or above `q1 − 1.5·IQR`, or `q1` if that is
+    /// lower (lower whisker end).
     pub low_whisker: f64,
-    /// The largest value at or below `q3 + 1.5·IQR` (upper whisker end).
+    /// The largest value at or below `q3 + 1.5·IQR`, or `q3` if that is
+    /// higher (upper whisker end).
     pub high_whisker: f64,
     /// The values beyond the whiskers, ascending (drawn as dots).
     pub outliers: Vec<f64>,
@@ -51,9 +53,10 @@ pub fn box_stats(values: &[f64]) -> Option<BoxStats> {
     let (q1, median, q3) = (quantile(&v, 0.25)?, quantile(&v, 0.5)?, quantile(&v, 0.75)?);
     let reach = 1.5 * (q3 - q1);
     let inside = |x: &&f64| **x >= q1 - reach && **x <= q3 + reach;
-    // The quartiles lie within the values, so some value is inside.
-    let low_whisker = v.iter().find(inside).copied().unwrap_or(q1);
-    let high_whisker = v.iter().rev().find(inside).copied().unwrap_or(q3);
+    // An interpolated quartile can lie between a value inside the fence and
+    // one beyond it; the whisker then ends at the box, not inside it.
+    let low_whisker = v.iter().find(inside).copied().unwrap_or(q1).min(q1);
+    let high_whisker = v.iter().rev().find(inside).copied().unwrap_or(q3).max(q3);
     let outliers = v.iter().copied().filter(|x| !inside(&x)).collect();
     Some(BoxStats {
         count: v.len(),
@@ -114,6 +117,18 @@ mod tests {
                 outliers: vec![100.0],
             }
         );
+    }
+
+    #[test]
+    fn a_whisker_never_ends_inside_the_box() {
+        // [1, 1, 1, 1, 1, 1, 5, 5]: h = 7q. Q1 at h 1.75 = 1; Q3 at h 5.25 =
+        // v[5] + 0.25 · (v[6] − v[5]) = 1 + 0.25 · 4 = 2; IQR 1, upper fence
+        // 3.5. The largest value within it is 1, below Q3: the whisker
+        // stops at the box's top, 2, and both 5s are beyond.
+        let b = box_stats(&[1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 5.0, 5.0]).expect("a box");
+        assert_eq!((b.q1, b.median, b.q3), (1.0, 1.0, 2.0));
+        assert_eq!((b.low_whisker, b.high_whisker), (1.0, 2.0));
+        assert_eq!(b.outliers, vec![5.0, 5.0]);
     }
 
     #[test]
