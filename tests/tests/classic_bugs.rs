@@ -68,7 +68,9 @@ fn check(kind: AlgorithmKind, name: &str) {
         rep.outcome.name(),
         rep.steps
     );
-    if let (Some(face), Some(h)) = (first_face(name), rep.hits.first()) {
+    // TangentBug heads for the tangent points, not square on at the face.
+    let tangent = kind == AlgorithmKind::TangentBug;
+    if let (Some(face), Some(h), false) = (first_face(name), rep.hits.first(), tangent) {
         let expect = face - r.scenario.params.small_arc_radius;
         assert!(
             (h[0] - expect).abs() <= 0.25 + 1e-6 && (h[1] - start.y).abs() < 1e-6,
@@ -108,8 +110,13 @@ fn check(kind: AlgorithmKind, name: &str) {
             assert!(off <= 0.5 + 1e-6, "{label}: leave {l:?} is {off} off the m-line");
         }
     }
-    // The complete algorithms' hit points approach T.
-    if !bug0 {
+    // The complete algorithms' hit points approach T; TangentBug's need
+    // not (motion to goal descends d(X, O) + d(O, T), which is more than
+    // d(X, T): a hit can lie further from T than the last leave point),
+    // but it never meets a hit point again.
+    if tangent {
+        assert!(!hits_repeat(&r), "{label}: hit points repeat, {:?}", rep.hits);
+    } else if !bug0 {
         for w in rep.hits.windows(2) {
             assert!(
                 distance(w[1], goal) < distance(w[0], goal),
@@ -141,4 +148,5 @@ classic_tests! {
     dist_bug_on_every_map: DistBug;
     alg1_on_every_map: Alg1;
     alg2_on_every_map: Alg2;
+    tangent_bug_on_every_map: TangentBug;
 }

@@ -35,6 +35,9 @@ pub enum AlgorithmKind {
     Alg1,
     /// Alg2 (Sankaranarayanan & Vidyasagar 1990): least-distance leave with that memory.
     Alg2,
+    /// TangentBug (Kamon, Rivlin & Rimon 1998): motion to goal along the
+    /// local tangent graph of the range scan, leave when d_reach < d_followed.
+    TangentBug,
 }
 
 impl AlgorithmKind {
@@ -49,6 +52,7 @@ impl AlgorithmKind {
         AlgorithmKind::DistBug,
         AlgorithmKind::Alg1,
         AlgorithmKind::Alg2,
+        AlgorithmKind::TangentBug,
     ];
 
     /// The CLI name (`go-to-goal`, ...).
@@ -63,6 +67,7 @@ impl AlgorithmKind {
             AlgorithmKind::DistBug => "dist-bug",
             AlgorithmKind::Alg1 => "alg1",
             AlgorithmKind::Alg2 => "alg2",
+            AlgorithmKind::TangentBug => "tangent-bug",
         }
     }
 
@@ -80,6 +85,9 @@ impl AlgorithmKind {
             AlgorithmKind::DistBug => "leave when the next hit would be a step closer to T than H",
             AlgorithmKind::Alg1 => "Bug2 closer than every m-line point, turning round at remembered points",
             AlgorithmKind::Alg2 => "leave closer than every point visited, turning round at remembered points",
+            AlgorithmKind::TangentBug => {
+                "head for the scan's tangent point nearest T by d(X,O)+d(O,T); leave when d_reach < d_followed"
+            }
         }
     }
 

@@ -1,5 +1,6 @@
 //! The classic Bug family on polyline Bug's boundary follower: Bug0, Bug1,
-//! Bug2, DistBug, Alg1 and Alg2, each a [`Rule`] the follower reads.
+//! Bug2, DistBug, Alg1, Alg2 and TangentBug, each a [`Rule`] the follower
+//! reads.
 //!
 //! Entry point: [`Rule`], built for an [`AlgorithmKind`] by
 //! [`Rule::for_kind`] and driven by
@@ -13,7 +14,8 @@
 //! - when the car leaves the boundary (its leave rule, [`crate::algorithms::leave`]);
 //! - what it remembers (closest point, hit and leave points, the least
 //!   distance to T);
-//! - what a closed lap means ([`Laps`]).
+//! - what a closed lap means ([`Laps`]);
+//! - where motion to goal heads: T, but for TangentBug's tangent points.
 //!
 //! # The sensor
 //! The field of view is `fov_deg` (default 180°, the patent's). The papers'
@@ -34,6 +36,7 @@ pub mod bug0;
 pub mod bug1;
 pub mod bug2;
 pub mod dist_bug;
+pub mod tangent_bug;
 
 /// What a closed lap round H means to an algorithm.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,6 +67,8 @@ pub enum Rule {
     DistBug(dist_bug::DistBugRule),
     /// [`alg::Alg`] (Alg1 or Alg2).
     Alg(alg::Alg),
+    /// [`tangent_bug::TangentBug`].
+    TangentBug(tangent_bug::TangentBug),
 }
 
 /// What a rule needs of the run's parameters.
@@ -100,6 +105,7 @@ impl Rule {
             AlgorithmKind::DistBug => Rule::DistBug(dist_bug::DistBugRule::new(tuning)),
             AlgorithmKind::Alg1 => Rule::Alg(alg::Alg::new(tuning, alg::Variant::Alg1)),
             AlgorithmKind::Alg2 => Rule::Alg(alg::Alg::new(tuning, alg::Variant::Alg2)),
+            AlgorithmKind::TangentBug => Rule::TangentBug(tangent_bug::TangentBug::new(tuning)),
             _ => Rule::Patent,
         }
     }
@@ -113,6 +119,7 @@ impl Rule {
             Rule::Bug2(_) => "bug2",
             Rule::DistBug(_) => "dist-bug",
             Rule::Alg(a) => a.name(),
+            Rule::TangentBug(_) => "tangent-bug",
         }
     }
 
@@ -121,7 +128,7 @@ impl Rule {
     /// closer to T than the last, and such a hit is not. The car follows on
     /// round the same H and does not leave near there again.
     pub fn takes_back_failed_leaves(&self) -> bool {
-        matches!(self, Rule::DistBug(_))
+        matches!(self, Rule::DistBug(_) | Rule::TangentBug(_))
     }
 
     /// What a closed lap means.
@@ -153,6 +160,10 @@ impl Rule {
                 a.on_hit(hit, hit_distance);
                 None
             }
+            Rule::TangentBug(t) => {
+                t.on_hit(hit_distance);
+                None
+            }
             _ => None,
         }
     }
@@ -162,14 +173,16 @@ impl Rule {
         match self {
             Rule::Bug1(b) => b.on_leave(),
             Rule::Alg(a) => a.on_leave(leave),
+            Rule::TangentBug(t) => t.on_leave(),
             _ => {}
         }
     }
 
     /// Whether the car leaves at X (classic rules only; `in_view`: T lies
     /// where the scan measures the way toward it, so `v.sight` and
-    /// `v.reach` are measured, else 0).
-    pub fn leaves(&self, v: &LeaveView, in_view: bool) -> bool {
+    /// `v.reach` are measured, else 0; `tangent_reach`: the least d(O, T)
+    /// of the reachable tangent points, read by TangentBug alone).
+    pub fn leaves(&self, v: &LeaveView, in_view: bool, tangent_reach: f64) -> bool {
         match self {
             Rule::Patent => false,
             Rule::Bug0(b) => b.leaves(v, in_view),
@@ -177,6 +190,7 @@ impl Rule {
             Rule::Bug2(b) => b.leaves(v),
             Rule::DistBug(b) => b.leaves(v, in_view),
             Rule::Alg(a) => a.leaves(v, in_view),
+            Rule::TangentBug(t) => t.leaves(tangent_reach),
         }
     }
 
@@ -185,6 +199,7 @@ impl Rule {
         match self {
             Rule::Bug1(b) => b.observe(v),
             Rule::Alg(a) => a.observe(v),
+            Rule::TangentBug(t) => t.observe(v),
             _ => {}
         }
     }

@@ -35,9 +35,9 @@ impl PolylineBug {
         // A car beside a wall often cannot turn on the spot toward T; it
         // may still leave if it can step ahead: `align` then steers out,
         // turning where it can and stepping where it cannot.
-        let leaves = self.rule.leaves(&view, in_view)
-            && (self.can_rotate(&v.pose, v.goal_error) || self.depart_step(v).is_some())
-            && (!in_view || self.first_step_toward_goal(v) && !self.near_failed_leave(v));
+        let leaves = self.rule.leaves(&view, in_view, v.tangent_reach)
+            && (self.can_rotate(&v.pose, v.aim_error) || self.depart_step(v).is_some())
+            && (!in_view && v.aim == v.goal || self.first_step_toward_goal(v) && !self.near_failed_leave(v));
         self.rule.observe(&view);
         leaves
     }
@@ -73,8 +73,8 @@ impl PolylineBug {
     /// leave would be a hit at once, at the same place, and again
     /// (cluttered map: 1 150 hits and leaves at one point).
     fn first_step_toward_goal(&self, v: &View) -> bool {
-        let aligned = Pose::new(v.pose.x, v.pose.y, v.pose.theta + v.goal_error);
-        self.straight(&aligned, v.d_goal.min(self.step), Mode::GoToGoal)
+        let aligned = Pose::new(v.pose.x, v.pose.y, v.pose.theta + v.aim_error);
+        self.straight(&aligned, v.d_aim.min(self.step), Mode::GoToGoal)
             .is_some()
     }
 

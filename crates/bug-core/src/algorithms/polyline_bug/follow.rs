@@ -67,10 +67,10 @@ impl PolylineBug {
     /// (steering out from beside a wall), and where it can do neither the
     /// way toward T is blocked, a hit point here.
     pub(super) fn align(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
-        if libm::fabs(v.goal_error) <= ALIGN_TOLERANCE {
+        if libm::fabs(v.aim_error) <= ALIGN_TOLERANCE {
             return Transition::Enter(State::GoToGoal);
         }
-        let angle = v.goal_error.clamp(-self.max_turn, self.max_turn);
+        let angle = v.aim_error.clamp(-self.max_turn, self.max_turn);
         match self.turn(&v.pose, angle, Mode::Align) {
             Some(act) => Transition::Act(act, State::Align),
             // A classic rule's leave beside a wall steers out.
@@ -83,14 +83,14 @@ impl PolylineBug {
     }
 
     pub(super) fn go_to_goal(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
-        if libm::fabs(v.goal_error) > DRIVE_TOLERANCE {
+        if libm::fabs(v.aim_error) > DRIVE_TOLERANCE {
             return Transition::Enter(State::Align);
         }
-        // Out of the cone the way toward T is not measured: pass = go = 0.
-        let ahead = v.toward_in_view();
+        // Out of the cone the way toward the aim is not measured: pass = go = 0.
+        let ahead = v.aim_in_view();
         if ahead
-            && v.d_goal <= v.pass(self)
-            && let Some(act) = self.straight(&v.pose, v.d_goal.min(self.step), Mode::GoToGoal)
+            && v.d_aim <= v.pass(self)
+            && let Some(act) = self.straight(&v.pose, v.d_aim.min(self.step), Mode::GoToGoal)
         {
             return Transition::Act(act, State::GoToGoal);
         }
@@ -138,7 +138,12 @@ impl PolylineBug {
             let open = v.open();
             open.0 <= open.1
         };
-        let obstacle = if obstacle_left { Side::Left } else { Side::Right };
+        let local = if obstacle_left { Side::Left } else { Side::Right };
+        // TangentBug follows toward its last tangent point.
+        let obstacle = match &self.rule {
+            Rule::TangentBug(t) => t.follow_side().unwrap_or(local),
+            _ => local,
+        };
         self.circuit = Some(Circuit::new(v.pose.position(), v.goal, obstacle));
         self.separating_laps = 0;
         self.lap.clear();

@@ -173,6 +173,7 @@ mod classic;
 mod follow;
 mod lap;
 mod reach;
+mod tangent;
 #[cfg(test)]
 mod tests;
 mod view;
@@ -481,7 +482,9 @@ impl Algorithm for PolylineBug {
             own = detect(&p.pose, points, &self.antennae, &self.body);
             &own
         };
-        let view = View::new(self, p, readings);
+        let (aim, tangent_reach) = self.aim(p);
+        // (tangent_reach: d_reach, TangentBug's alone)
+        let view = View::new(self, p, readings, aim, tangent_reach);
         let mut events = Vec::new();
         for _ in 0..MAX_TRANSITIONS {
             if let State::Finished(outcome) = self.state {

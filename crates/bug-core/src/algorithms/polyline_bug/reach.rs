@@ -98,7 +98,7 @@ impl Reach {
     /// [`Reach::pass_distance`] in frame `f`, over `points` in any order.
     pub(super) fn pass_within(&self, f: &Frame, points: impl Iterator<Item = Point>) -> f64 {
         let (hw, front) = (self.pass_half_width, self.half_length + PASS_MARGIN);
-        let mut free = (libm::sqrt((self.sensor_range * self.sensor_range - hw * hw).max(0.0)) - front).max(0.0);
+        let mut free = self.pass_cap();
         for p in points {
             let l = f.local(p);
             if l.x >= 0.0 && libm::fabs(l.y) <= hw {
@@ -106,6 +106,13 @@ impl Reach {
             }
         }
         free
+    }
+
+    /// The most [`Reach::pass_distance`] can be: where the body's corridor
+    /// leaves the sensor range.
+    pub fn pass_cap(&self) -> f64 {
+        let (hw, front) = (self.pass_half_width, self.half_length + PASS_MARGIN);
+        (libm::sqrt((self.sensor_range * self.sensor_range - hw * hw).max(0.0)) - front).max(0.0)
     }
 
     /// How far go-to-goal drives before its hit point: to the farthest place

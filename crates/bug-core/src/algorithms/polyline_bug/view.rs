@@ -32,6 +32,16 @@ pub(super) struct View<'a> {
     pub(super) d_goal: f64,
     /// Heading error toward T, wrapped to (−π, π].
     pub(super) goal_error: f64,
+    /// The point motion to goal heads for: T, or TangentBug's tangent
+    /// point on the way round what blocks it.
+    pub(super) aim: Point,
+    /// d(X, aim).
+    pub(super) d_aim: f64,
+    /// Heading error toward the aim, wrapped to (−π, π].
+    pub(super) aim_error: f64,
+    /// TangentBug's d_reach of the tangent points (infinite for the
+    /// other rules).
+    pub(super) tangent_reach: f64,
     /// Free distance F along the heading (boundary following).
     pub(super) free: f64,
     /// Dscs touches (or will within the contact slack).
@@ -55,18 +65,30 @@ pub(super) struct View<'a> {
 }
 
 impl<'a> View<'a> {
-    /// The view of perception `p`, for `bug` as it is now.
-    pub(super) fn new(bug: &PolylineBug, p: &Perception<'a>, readings: &[AntennaReading]) -> Self {
+    /// The view of perception `p`, for `bug` as it is now, with motion to
+    /// goal heading for `aim` (T but for TangentBug) and TangentBug's
+    /// `tangent_reach`.
+    pub(super) fn new(
+        bug: &PolylineBug,
+        p: &Perception<'a>,
+        readings: &[AntennaReading],
+        aim: Point,
+        tangent_reach: f64,
+    ) -> Self {
         let points: &[Point] = p.scan.map_or(&[], |s| &s.points);
         let free = bug.reach.corridor_free_distance(&p.pose, points);
         let reading = |i: usize| readings.get(i).copied().unwrap_or(AntennaReading::CLEAR);
         let half = |r: AntennaReading| (r.nearest_distance, r.count);
-        let goal_error = wrap_angle(vector_heading(p.goal - p.pose.position()) - p.pose.theta);
+        let error = |at: Point| wrap_angle(vector_heading(at - p.pose.position()) - p.pose.theta);
         Self {
             pose: p.pose,
             goal: p.goal,
             d_goal: distance(p.pose.position(), p.goal),
-            goal_error,
+            goal_error: error(p.goal),
+            aim,
+            d_aim: distance(p.pose.position(), aim),
+            aim_error: error(aim),
+            tangent_reach,
             free,
             contact: free <= bug.contact_slack(),
             left: half(reading(FRONT_LEFT)),
@@ -93,6 +115,10 @@ impl<'a> View<'a> {
             goal: Point::new(d_goal, 0.0),
             d_goal,
             goal_error: 0.0,
+            aim: Point::new(d_goal, 0.0),
+            d_aim: d_goal,
+            aim_error: 0.0,
+            tangent_reach: f64::INFINITY,
             free: go,
             contact: false,
             left: (f64::INFINITY, 0),
@@ -153,26 +179,32 @@ impl<'a> View<'a> {
         libm::fabs(self.goal_error) <= LEAVE_CONE
     }
 
-    /// The frame along the direction to T.
-    fn aim(&self) -> Frame {
-        let heading = vector_heading(self.goal - self.pose.position());
+    /// Whether the aim lies within `LEAVE_CONE` of the heading, where
+    /// [`View::pass`] and [`View::go`] are measured (T but for TangentBug).
+    pub(super) fn aim_in_view(&self) -> bool {
+        libm::fabs(self.aim_error) <= LEAVE_CONE
+    }
+
+    /// The frame along the direction to the aim.
+    fn aim_frame(&self) -> Frame {
+        let heading = vector_heading(self.aim - self.pose.position());
         Frame::new(&Pose::new(self.pose.x, self.pose.y, heading))
     }
 
-    /// Toward T (when [`View::toward_in_view`]): the free length of the
+    /// Toward the aim (when [`View::aim_in_view`]): the free length of the
     /// body's corridor ([`Reach::pass_distance`](super::Reach::pass_distance)).
     pub(super) fn pass(&self, bug: &PolylineBug) -> f64 {
         *self
             .pass
-            .get_or_init(|| bug.reach.pass_within(&self.aim(), self.known(bug)))
+            .get_or_init(|| bug.reach.pass_within(&self.aim_frame(), self.known(bug)))
     }
 
-    /// Toward T (when [`View::toward_in_view`]): go-to-goal's distance to
+    /// Toward the aim (when [`View::aim_in_view`]): go-to-goal's distance to
     /// its next hit point ([`Reach::go_distance`](super::Reach::go_distance)).
     pub(super) fn go(&self, bug: &PolylineBug) -> f64 {
         *self
             .go
-            .get_or_init(|| bug.reach.go_within(&self.aim(), self.known(bug)))
+            .get_or_init(|| bug.reach.go_within(&self.aim_frame(), self.known(bug)))
     }
 
     /// Dscb sees a point.
