@@ -64,6 +64,7 @@ pub const PAGES: &[Page] = &[
     page!("dist-bug", "DistBug", "user-manual"),
     page!("alg1", "Alg1", "user-manual"),
     page!("alg2", "Alg2", "user-manual"),
+    page!("tangent-bug", "TangentBug", "user-manual"),
     page!("blocks", "The seven blocks", "user-manual"),
     page!(
         "gui-and-simulation",
