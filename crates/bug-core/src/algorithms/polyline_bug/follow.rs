@@ -32,7 +32,7 @@ impl PolylineBug {
             };
             if leave {
                 events.push(Event::Leave(v.pose.position()));
-                self.rule.on_leave(v.pose.position());
+                self.rule.on_leave(v.pose.position(), v.tangent_reach);
                 self.last_leave = Some(v.pose.position());
                 self.last_leave_distance = v.d_goal;
                 self.left = self.circuit.take();
@@ -139,11 +139,16 @@ impl PolylineBug {
             open.0 <= open.1
         };
         let local = if obstacle_left { Side::Left } else { Side::Right };
-        // TangentBug follows toward its last tangent point.
-        let obstacle = match &self.rule {
-            Rule::TangentBug(t) => t.follow_side().unwrap_or(local),
-            _ => local,
+        // TangentBug follows toward its last tangent point, where the
+        // guard lets its avoid-turn (away from that side) turn a right
+        // angle: in a doorway the jamb on the other side may forbid it.
+        let toward = match &self.rule {
+            Rule::TangentBug(t) => t.follow_side(),
+            _ => None,
         };
+        let obstacle = toward
+            .filter(|side| self.can_rotate(&v.pose, side.opposite().sign() * PI / 2.0))
+            .unwrap_or(local);
         self.circuit = Some(Circuit::new(v.pose.position(), v.goal, obstacle));
         self.separating_laps = 0;
         self.lap.clear();

@@ -413,12 +413,14 @@ impl PolylineBug {
     }
 
     /// Keeps the boundary following's motions for retracing (not the
-    /// retracing ones themselves); other phases forget them.
+    /// retracing ones themselves); other phases forget them, but for
+    /// TangentBug's: its motion to goal ends beside obstacles it headed
+    /// round, in corners the car may have to back out of.
     fn record(&mut self, motion: Motion) {
         let following = matches!(
             self.state,
             State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
-        );
+        ) || matches!(self.rule, Rule::TangentBug(_));
         if !following {
             self.retrace.clear();
         } else if !core::mem::take(&mut self.retracing) {
