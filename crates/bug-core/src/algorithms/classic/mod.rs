@@ -168,13 +168,12 @@ impl Rule {
         }
     }
 
-    /// The car left the boundary at `leave` (TangentBug: with d_reach
-    /// `tangent_reach`).
-    pub fn on_leave(&mut self, leave: Point, tangent_reach: f64) {
+    /// The car left the boundary at `leave`.
+    pub fn on_leave(&mut self, leave: Point) {
         match self {
             Rule::Bug1(b) => b.on_leave(),
             Rule::Alg(a) => a.on_leave(leave),
-            Rule::TangentBug(t) => t.on_leave(tangent_reach),
+            Rule::TangentBug(t) => t.on_leave(),
             _ => {}
         }
     }

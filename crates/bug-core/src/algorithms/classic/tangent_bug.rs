@@ -82,8 +82,6 @@ pub struct TangentBug {
     tangent_side: Option<Side>,
     /// d_followed of the current boundary following.
     followed: f64,
-    /// d_reach at the last leave (infinite before the first).
-    last_reach: f64,
 }
 
 impl TangentBug {
@@ -96,7 +94,6 @@ impl TangentBug {
             aim: None,
             tangent_side: None,
             followed: f64::INFINITY,
-            last_reach: f64::INFINITY,
         }
     }
 
@@ -150,19 +147,17 @@ impl TangentBug {
         self.aim = None;
     }
 
-    /// Left the boundary with d_reach `reach`: a new motion to goal.
-    pub fn on_leave(&mut self, reach: f64) {
-        self.last_reach = reach;
+    /// Left the boundary: a new motion to goal.
+    pub fn on_leave(&mut self) {
         self.least_heuristic = f64::INFINITY;
         self.blocked = false;
         self.aim = None;
         self.tangent_side = None;
     }
 
-    /// Leaves when d_reach ([`Aim::reach`]) is a Step under d_followed
-    /// and under the d_reach of the last leave.
+    /// Leaves when d_reach ([`Aim::reach`]) is a Step under d_followed.
     pub fn leaves(&self, d_reach: f64) -> bool {
-        d_reach <= self.followed.min(self.last_reach) - self.margin
+        d_reach <= self.followed - self.margin
     }
 
     /// Records X: d_followed.
@@ -226,7 +221,7 @@ mod tests {
         assert_eq!(b.motion_aim(x, t, aim(o, 106.5), true, 1.0), t);
         assert_eq!(b.motion_aim(x, t, aim(o, 90.0), true, 1.0), t, "until the hit");
         b.on_hit(60.0);
-        b.on_leave(50.0);
+        b.on_leave();
         assert_eq!(b.motion_aim(x, t, aim(o, 200.0), true, 1.0), o, "a new motion to goal");
     }
 
@@ -253,9 +248,5 @@ mod tests {
         assert!(!b.leaves(94.5));
         b.on_hit(80.0);
         assert!(!b.leaves(94.0), "a new following starts from its own H");
-        b.on_leave(60.0);
-        b.on_hit(100.0);
-        assert!(!b.leaves(59.5), "not a Step under the last leave's d_reach");
-        assert!(b.leaves(59.0));
     }
 }

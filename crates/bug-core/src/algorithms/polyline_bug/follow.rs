@@ -32,7 +32,7 @@ impl PolylineBug {
             };
             if leave {
                 events.push(Event::Leave(v.pose.position()));
-                self.rule.on_leave(v.pose.position(), v.tangent_reach);
+                self.rule.on_leave(v.pose.position());
                 self.last_leave = Some(v.pose.position());
                 self.last_leave_distance = v.d_goal;
                 self.left = self.circuit.take();
