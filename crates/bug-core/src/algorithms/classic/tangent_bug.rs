@@ -134,6 +134,11 @@ impl TangentBug {
         fresh.point
     }
 
+    /// The tangent point motion to goal heads for, if any.
+    pub fn kept_aim(&self) -> Option<Point> {
+        self.aim
+    }
+
     /// The side the following keeps the obstacle on: toward the last
     /// tangent point, if motion to goal had one.
     pub fn follow_side(&self) -> Option<Side> {

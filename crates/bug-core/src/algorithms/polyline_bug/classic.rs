@@ -17,6 +17,9 @@ impl PolylineBug {
     /// The rule records X afterwards (closest point, Q).
     pub(super) fn classic_leave(&mut self, v: &View, c: &Circuit) -> bool {
         let in_view = v.toward_in_view();
+        // TangentBug leaves for its aim, in view or not: its first step
+        // there is always checked.
+        let tangent = matches!(self.rule, Rule::TangentBug(_));
         let (sight, reach) = if in_view {
             (v.pass(self), v.go(self))
         } else {
@@ -37,7 +40,7 @@ impl PolylineBug {
         // turning where it can and stepping where it cannot.
         let leaves = self.rule.leaves(&view, in_view, v.tangent_reach)
             && (self.can_rotate(&v.pose, v.aim_error) || self.depart_step(v).is_some())
-            && (!in_view && v.aim == v.goal || self.first_step_toward_goal(v) && !self.near_failed_leave(v));
+            && (!in_view && !tangent || self.first_step_toward_goal(v) && !self.near_failed_leave(v));
         self.rule.observe(&view);
         leaves
     }

@@ -20,7 +20,11 @@ impl PolylineBug {
         if !matches!(self.rule, Rule::TangentBug(_)) {
             return (p.goal, f64::INFINITY);
         }
-        let fresh = self.tangent_aim(p);
+        let kept = match &self.rule {
+            Rule::TangentBug(t) => t.kept_aim(),
+            _ => None,
+        };
+        let fresh = self.tangent_aim(p, kept);
         let driving = self.state == State::GoToGoal;
         let moving = matches!(self.state, State::Align | State::GoToGoal);
         let Rule::TangentBug(t) = &mut self.rule else {
@@ -38,7 +42,13 @@ impl PolylineBug {
     /// view: turn toward it), else the reachable tangent point of least
     /// d(X, O) + d(O, T); with d_reach: the least d(P, T) of the reachable
     /// tangent points and of the way toward T (0 when T is in sight).
-    fn tangent_aim(&self, p: &Perception<'_>) -> Aim {
+    ///
+    /// A tangent point within the turning radius of `kept`, the one motion
+    /// to goal heads for, wins unless another is a turning radius better:
+    /// two ends of nearly equal h would otherwise take turns, the car
+    /// turning to each in its turn (a room family map at 360°: 30 000
+    /// cycles on the spot).
+    fn tangent_aim(&self, p: &Perception<'_>, kept: Option<Point>) -> Aim {
         let (x, goal) = (p.pose.position(), p.goal);
         let d = distance(x, goal);
         let unseen = Aim {
@@ -53,7 +63,16 @@ impl PolylineBug {
         let known = || scan.points.iter().chain(&self.near).copied();
         let along = |q: Point| Frame::new(&Pose::new(x.x, x.y, vector_heading(q - x)));
         let pass_to = |q: Point| self.reach.pass_within(&along(q), known());
-        let mut best: Option<(f64, Point)> = None;
+        let clear = self.reach.turn_radius;
+        let bonus = |o: Point| {
+            if kept.is_some_and(|k| distance(k, o) <= clear) {
+                clear
+            } else {
+                0.0
+            }
+        };
+        // (score, h, O)
+        let mut best: Option<(f64, f64, Point)> = None;
         let mut reach = f64::INFINITY;
         for o in self.tangent_points(scan) {
             let (to, from) = (distance(x, o), distance(o, goal));
@@ -61,10 +80,12 @@ impl PolylineBug {
                 continue;
             }
             reach = reach.min(from);
-            if best.is_none_or(|(h, _)| to + from < h) {
-                best = Some((to + from, o));
+            let score = to + from - bonus(o);
+            if best.is_none_or(|(s, _, _)| score < s) {
+                best = Some((score, to + from, o));
             }
         }
+        let best = best.map(|(_, h, o)| (h, o));
         if !goal_in_view(scan, &p.pose, goal) {
             // The best tangent point still is one; motion to goal that
             // has none yet turns toward T to look.
