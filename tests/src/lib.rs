@@ -1,9 +1,11 @@
 //! Shared fixtures for bugsim's workspace scenario tests: the shipped maps,
-//! the standard scenarios on them, traced runs, the random maps, and an
+//! the standard scenarios on them, traced runs, the random maps, the island
+//! maps of the guarantees suite, and an
 //! independent overlap checker.
 
 pub mod checker;
 pub mod families;
+pub mod islands;
 pub mod random;
 
 use std::path::{Path, PathBuf};
