@@ -11,7 +11,7 @@
 //!   two keep at least [`Clearances::gap`] apart and from the border, so
 //!   no two merge and the follower never meets two at once.
 //! - S and T keep [`Clearances::clear`] from every rectangle and
-//!   [`BORDER_CLEAR`] from the border; T lies 80–240 from S; S has a
+//!   [`Clearances::border`] from the border; T lies 80–240 from S; S has a
 //!   random heading.
 //! - On every [`RING_EVERY`]th seed a closed square ring
 //!   ([`RING_THICK`] thick) encloses T, or S on odd such seeds: the goal
@@ -28,12 +28,12 @@ use crate::random::{Rect, rect_distance};
 pub const ISLAND_W: u32 = 320;
 /// Height of the island maps.
 pub const ISLAND_H: u32 = 240;
-/// S and T keep this far from the border.
-pub const BORDER_CLEAR: f64 = 30.0;
 /// Every this many seeds a ring encloses T (even multiples) or S.
 pub const RING_EVERY: u64 = 4;
 /// Thickness of the ring.
 pub const RING_THICK: f64 = 2.0;
+/// The ring's inner half-side exceeds [`Clearances::clear`] by 0 to this.
+pub const RING_SPREAD: f64 = 8.0;
 
 /// Parameters shrunk through the table's keys, as `--set` would, then
 /// validated.
@@ -116,16 +116,21 @@ pub struct Clearances {
     /// so they lie outside every island grown by `follow` and the car
     /// starts and stops free.
     pub clear: f64,
+    /// S and T keep this far from the border: the largest ring round
+    /// either still keeps `gap` from the border.
+    pub border: f64,
 }
 
 impl Clearances {
     /// The clearances of the car of `params`.
     pub fn of(params: &Params) -> Self {
         let follow = params.large_arc_radius;
+        let (gap, clear) = (2.0 * follow + params.straight_distance, 2.0 * follow);
         Self {
             follow,
-            gap: 2.0 * follow + params.straight_distance,
-            clear: 2.0 * follow,
+            gap,
+            clear,
+            border: gap + clear.ceil() + RING_THICK + RING_SPREAD + 1.0,
         }
     }
 }
@@ -179,7 +184,7 @@ pub fn island_map(seed: u64, kind: AlgorithmKind, params: &Params) -> IslandMap 
     let c = Clearances::of(params);
     let mut rng = seeded(seed);
     let (w, h) = (f64::from(ISLAND_W), f64::from(ISLAND_H));
-    let b = BORDER_CLEAR;
+    let b = c.border.ceil();
     let (s, t) = loop {
         let s = Point::new(whole(&mut rng, b, w - b) + 0.5, whole(&mut rng, b, h - b) + 0.5);
         let t = Point::new(whole(&mut rng, b, w - b) + 0.5, whole(&mut rng, b, h - b) + 0.5);
@@ -191,7 +196,8 @@ pub fn island_map(seed: u64, kind: AlgorithmKind, params: &Params) -> IslandMap 
     let heading = rng.random_range(-180.0..180.0f64).to_radians();
     let ring = (seed % RING_EVERY == RING_EVERY - 1).then(|| {
         let centre = if (seed / RING_EVERY).is_multiple_of(2) { t } else { s };
-        let half = whole(&mut rng, c.clear.ceil() + RING_THICK, c.clear.ceil() + RING_THICK + 8.0);
+        let least = c.clear.ceil() + RING_THICK;
+        let half = whole(&mut rng, least, least + RING_SPREAD);
         let (cx, cy) = (centre.x.floor(), centre.y.floor());
         (cx - half, cx + half + 1.0, cy - half, cy + half + 1.0)
     });

@@ -30,21 +30,29 @@
 //! also goes through the independent overlap checker.
 //!
 //! # What does not hold today
-//! The guarantees fail on some maps, all through one behaviour of polyline
-//! Bug's follower, the open-side rule (a straight step approach-turns at
-//! once when the corridor 20°–90° toward the obstacle is free for the Dscb
-//! diameter, and that approach-turn ends after 20° when the corridor ahead
-//! is free). Away from a wall both are free at once, so the car alternates
-//! an approach-turn of 20° or more (four turn steps, 24°, for this car) with
-//! one straight step of 0.5: a curl of radius 0.5 / 24° ≈ 1.2 that adds
-//! path but no progress (seen on the renders). Past a convex
-//! corner, or along a short side, the curls lengthen Bug1's lap beyond
-//! 1.5 Σ pᵢ; some curl on the spot for ever (step limit, reachable or
-//! not), and some drift across the 18-wide gap to the next island, so the
-//! lap from H never closes (step limit on an unreachable map). The counts
-//! are pinned as ceilings ([`ceilings`]); with a 2 × 2 car
-//! (`point_car_params`, ignored test) the curls never find the corner
-//! again and most runs that meet an obstacle end at the step limit.
+//! The guarantees fail on some maps (the counts are pinned as ceilings,
+//! [`ceilings`]). What the renders and traces show:
+//! - **Curls** (most step limits, reachable or not): polyline Bug's
+//!   open-side rule approach-turns at once when the corridor 20°–90° toward
+//!   the obstacle is free for the Dscb diameter, and ends that turn after
+//!   20° when the corridor ahead is free. Away from a wall both are free
+//!   at once, so the car alternates an approach-turn of 24° (four turn
+//!   steps for this car) with one straight step of 0.5: a curl of radius
+//!   0.5 / 24° ≈ 1.2 that adds path but no progress. Past a convex corner
+//!   some cars curl on the spot for ever (the last 3000 poses within a
+//!   2.4 × 2.4 box); others drift off along the curls.
+//! - **Bug1's way back** (over the bound): after the lap the car does not
+//!   leave on its first pass of the closest point Q, so it drives up to
+//!   another lap. On seed 8 the pass comes within 0.62 of d(Q, T), outside
+//!   Bug1's one-step tolerance (0.5: the way back is driven again, not
+//!   replayed); on others the pass is within the tolerance but the leave is
+//!   refused on the follower's side.
+//! - **Between two islands**: a few runs end oscillating in a box of about
+//!   5.6 × 2 in the gap (≥ 18) between the ring and an island.
+//!
+//! With a 2 × 2 car (`point_car_params`, ignored test) the curls never
+//! find the corner again and most runs that meet an obstacle end at the
+//! step limit.
 
 use core::f64::consts::PI;
 
@@ -319,16 +327,16 @@ fn check_all(params: &Params) -> Vec<Tally> {
 }
 
 /// Failures measured today with [`small_car_params`] (missed, unreported,
-/// over the bound), all from one cause in polyline Bug's follower (see the
-/// module docs); an algorithm not listed, a TangentBug too, must have
-/// none. Issue 13 asks for none at all: these are ceilings, so a change
-/// that loses ground shows, and one that gains should lower them.
+/// over the bound; their causes are in the module docs); an algorithm not
+/// listed, a TangentBug too, must have none. Issue 13 asks for none at
+/// all: these are ceilings, so a change that loses ground shows, and one
+/// that gains should lower them.
 fn ceilings(kind: AlgorithmKind) -> (usize, usize, usize) {
     match kind {
-        AlgorithmKind::Bug1 => (2, 3, 4),
-        AlgorithmKind::Bug2 => (0, 10, 0),
-        AlgorithmKind::DistBug => (0, 2, 0),
-        AlgorithmKind::Alg1 | AlgorithmKind::Alg2 => (0, 8, 0),
+        AlgorithmKind::Bug1 => (5, 4, 3),
+        AlgorithmKind::Bug2 => (0, 6, 0),
+        AlgorithmKind::DistBug => (0, 1, 0),
+        AlgorithmKind::Alg1 | AlgorithmKind::Alg2 => (0, 9, 0),
         _ => (0, 0, 0),
     }
 }
