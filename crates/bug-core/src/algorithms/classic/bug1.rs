@@ -11,8 +11,13 @@
 //! - The closest point is the car's own position on the lap closest to T;
 //!   the way back is the shorter of the two ways round along the lap path
 //!   the car drove, and the car leaves at the first point of it no farther
-//!   from T than that closest point plus a step (the way back is driven
-//!   again, not replayed, so it need not pass the very same spot).
+//!   from T than that closest point plus the leave margin, or a step if
+//!   that is more. The way back is driven again, not replayed: it passes
+//!   the closest point as near as the follower repeats itself, not within a
+//!   step. A tolerance of a step (0.5) made a 2 × 2 car pass 0.56–0.9
+//!   farther than the closest distance and drive one or two more laps
+//!   (tests/tests/guarantees.rs, seeds 48, 270); the margin is the rules'
+//!   own unit of "closer to T", below which a leave is no progress.
 //! - "Blocked toward T" is go-to-goal's hit test: a hit point less than a
 //!   leave margin closer to T than the leave point just left ends the run
 //!   `unreachable`.
@@ -33,17 +38,19 @@ pub struct Bug1 {
     closest: ClosestPoint,
     /// The circumnavigation is over: on the way back.
     pub lapped: bool,
-    step: f64,
+    /// How much farther from T than the closest point a leave may be.
+    tolerance: f64,
     margin: f64,
 }
 
 impl Bug1 {
     /// Bug1 for `tuning`.
     pub fn new(tuning: Tuning) -> Self {
+        let tolerance = tuning.margin.max(tuning.step);
         Self {
-            closest: ClosestPoint::new(tuning.step),
+            closest: ClosestPoint::new(tolerance),
             lapped: false,
-            step: tuning.step,
+            tolerance,
             margin: tuning.margin,
         }
     }
@@ -60,7 +67,7 @@ impl Bug1 {
 
     /// A new circuit begins with nothing seen.
     pub fn on_leave(&mut self) {
-        self.closest = ClosestPoint::new(self.step);
+        self.closest = ClosestPoint::new(self.tolerance);
         self.lapped = false;
     }
 
@@ -71,7 +78,8 @@ impl Bug1 {
         }
     }
 
-    /// After the lap, leaves where d(X, T) is within a step of the closest.
+    /// After the lap, leaves where d(X, T) is within the tolerance (the
+    /// margin, or a step if more) of the closest.
     pub fn leaves(&self, v: &LeaveView) -> bool {
         self.lapped
             && self
@@ -119,5 +127,21 @@ mod tests {
         assert_eq!(b.on_hit(59.5, 60.0), Some(Outcome::Unreachable));
         assert_eq!(b.on_hit(58.9, 60.0), None);
         assert!(!b.lapped);
+    }
+
+    #[test]
+    fn a_short_step_still_leaves_within_the_margin_of_the_closest() {
+        // guarantees.rs seed 270 (2 x 2 car, step 0.5): the way back came
+        // within 0.76 of the closest distance and went round once more.
+        let mut b = Bug1::new(Tuning {
+            step: 0.5,
+            margin: 1.0,
+            min_reach: 0.125,
+        });
+        assert_eq!(b.on_hit(100.0, f64::INFINITY), None);
+        b.observe(&at(60.0));
+        b.lapped = true;
+        assert!(b.leaves(&at(60.76)));
+        assert!(!b.leaves(&at(61.1)));
     }
 }
