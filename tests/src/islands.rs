@@ -3,7 +3,7 @@
 //! (tests/tests/guarantees.rs). Each map comes from a u64 seed through
 //! proptest's ChaCha `TestRng`, as the [`crate::families`] do.
 //!
-//! - The car is given ([`small_car_params`], [`point_car_params`]); the
+//! - The car is given ([`point_car_params`], [`small_car_params`]); the
 //!   map's clearances come from its antennae ([`Clearances`]).
 //! - 2–8 axis-aligned rectangles 8–60 a side on [`ISLAND_W`] ×
 //!   [`ISLAND_H`] cells of side 1, whole-numbered corners, so each is
@@ -49,10 +49,8 @@ fn shrunk(sets: &[(&str, f64)]) -> Params {
 /// The patent's car and antennae scaled by ¼ (a 7.5 × 6 body, Dscs 6,
 /// Dscb 6.5, the front rectangle 20 × 13, a straight phase of 5, arc
 /// Bug's rectangles 8 and 9.5 wide and 16.25 long) at `fov_deg = 360`,
-/// step 0.5, a sensor range of 40 and a step limit of 40 000: small
-/// beside the 8–60 islands. The smallest uniform scale tried that polyline
-/// Bug's follower still goes round a convex corner with (see
-/// [`point_car_params`]).
+/// step 0.5, a sensor range of 40 and a step limit of 40 000: the
+/// follower's own proportions, for comparison with [`point_car_params`].
 pub fn small_car_params() -> Params {
     let k = 0.25;
     shrunk(&[
@@ -76,11 +74,9 @@ pub fn small_car_params() -> Params {
 /// A 2 × 2 car at `fov_deg = 360`, step 0.5 (`step < car_width / 2`
 /// asks less than 1), Dscs 4 (3 past the body's front), Dscb 5, the front
 /// rectangle 12 × 10, arc Bug's rectangles 3 and 4 wide and 6 long, a
-/// straight phase of 4, a sensor range of 40 and a step limit of 40 000.
-/// Polyline Bug's follower loses a convex corner with it: past the
-/// corner, the open-side rule alternates one approach-turn step and one
-/// straight step, a circle of the body's half-diagonal (1.41) that never
-/// brings Dscs back onto the corner.
+/// straight phase of 4, a sensor range of 40 and a step limit of 10 000
+/// (the longest run to the goal took 1 862 cycles; the suite's table
+/// prints it): the guarantees suite's point-like car.
 pub fn point_car_params() -> Params {
     shrunk(&[
         ("car_length", 2.0),
@@ -96,7 +92,7 @@ pub fn point_car_params() -> Params {
         ("fov_deg", 360.0),
         ("sensor_range", 40.0),
         ("step", 0.5),
-        ("max_steps", 40_000.0),
+        ("max_steps", 10_000.0),
     ])
 }
 

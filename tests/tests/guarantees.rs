@@ -1,9 +1,8 @@
 //! Issue 13's "guarantees tested, not assumed": the classic Bug family's
 //! guarantees on 300 seeded island maps per algorithm
 //! (`bug_tests::islands`: 2–8 disjoint rectangles 8–60 a side on 320 ×
-//! 240, a closed ring round T or S on every fourth seed) with a small car
-//! at `fov_deg = 360`, step 0.5 (`small_car_params`: the patent's car and
-//! antennae scaled by ¼, a 7.5 × 6 body).
+//! 240, a closed ring round T or S on every fourth seed) with a point-like
+//! 2 × 2 car at `fov_deg = 360`, step 0.5 (`point_car_params`).
 //!
 //! - **Bug1**: path ≤ D + 1.5 Σ pᵢ over the obstacles met.
 //! - **Bug2**: path ≤ D + ½ Σ nᵢ pᵢ, nᵢ the m-line's crossings of obstacle i.
@@ -18,41 +17,37 @@
 //! the traced steps, D = |ST|, and the obstacle geometry is the map's own.
 //! The papers' robot is a point on the boundary; the car's reference point
 //! follows the obstacle at a clearance. Its follower's documented
-//! clearances are: a hit point where Dscs (radius r_s = 6) touches, an
-//! avoid-turn until Dscb (r_b = 6.5) sees nothing ahead. So the point
-//! robot's world is taken to be the obstacles grown by d = r_b, the outer
-//! of the two, chosen before any run (islands keep 2r_b +
-//! `straight_distance` = 18 apart, so the grown ones stay disjoint and
-//! convex): a grown rectangle w × h has the perimeter pᵢ = 2(w + h) + 2πd
-//! exactly; obstacle i is met when a traced step comes within d of it; the
-//! m-line crosses its grown boundary twice when the segment S–T passes
-//! within d of it (S and T keep 2d from it), else not at all. Every trace
-//! also goes through the independent overlap checker.
+//! clearances are: a hit point where Dscs (radius r_s = 4) touches, an
+//! avoid-turn until Dscb (r_b = 5) sees nothing ahead. So the point robot's
+//! world is taken to be the obstacles grown by d = r_b, the outer of the
+//! two, chosen before any run (islands keep 2r_b + `straight_distance` = 14
+//! apart and from the border, so the grown ones stay disjoint and convex):
+//! a grown rectangle w × h has the perimeter pᵢ = 2(w + h) + 2πd exactly;
+//! obstacle i is met when a traced step comes within d of it; the m-line
+//! crosses its grown boundary twice when the segment S–T passes within d of
+//! it (S and T keep 2d from it), else not at all. Every trace also goes
+//! through the independent overlap checker.
 //!
 //! # What does not hold today
 //! The guarantees fail on some maps (the counts are pinned as ceilings,
-//! [`ceilings`]). What the renders and traces show:
-//! - **Curls** (most step limits, reachable or not): polyline Bug's
+//! [`POINT_CAR_TODAY`]). What the renders and traces show:
+//! - **Curls** (the step limits, reachable or not): polyline Bug's
 //!   open-side rule approach-turns at once when the corridor 20°–90° toward
 //!   the obstacle is free for the Dscb diameter, and ends that turn after
 //!   20° when the corridor ahead is free. Away from a wall both are free
-//!   at once, so the car alternates an approach-turn of 24° (four turn
-//!   steps for this car) with one straight step of 0.5: a curl of radius
-//!   0.5 / 24° ≈ 1.2 that adds path but no progress. Past a convex corner
-//!   some cars curl on the spot for ever (the last 3000 poses within a
-//!   2.4 × 2.4 box); others drift off along the curls.
-//! - **Bug1's way back** (over the bound): after the lap the car does not
-//!   leave on its first pass of the closest point Q, so it drives up to
-//!   another lap. On seed 8 the pass comes within 0.62 of d(Q, T), outside
-//!   Bug1's one-step tolerance (0.5: the way back is driven again, not
-//!   replayed); on others the pass is within the tolerance but the leave is
-//!   refused on the follower's side.
-//! - **Between two islands**: a few runs end oscillating in a box of about
-//!   5.6 × 2 in the gap (≥ 18) between the ring and an island.
+//!   at once, so the car alternates an approach-turn of 20° or more with
+//!   one straight step of 0.5: a curl of about the body's half-diagonal
+//!   that adds path but no progress. Past a convex corner the car can curl
+//!   on the spot for ever: of the 95 step limits measured (at a limit of
+//!   40 000, before the Bug1 fix below), 94 spent their last 3000 poses in
+//!   a box under 4 × 4.
+//! - **Bug1's way back** (over the bound): the car drove one or two more
+//!   laps when its way back passed the closest point 0.56–0.9 farther from
+//!   T than on the lap, outside the one-step tolerance (0.5) Bug1 had; the
+//!   tolerance is now the leave margin (`classic::bug1`).
 //!
-//! With a 2 × 2 car (`point_car_params`, ignored test) the curls never
-//! find the corner again and most runs that meet an obstacle end at the
-//! step limit.
+//! The quarter-scale car (`small_car_params`, ignored test) has fewer
+//! curls; it also oscillates between two islands on a few maps.
 
 use core::f64::consts::PI;
 
@@ -203,6 +198,8 @@ struct Tally {
     unreachable: usize,
     /// Runs whose bound counted at least one obstacle.
     bounded: usize,
+    /// Cycles of the longest run that reached the goal.
+    longest_goal: u64,
     worst_ratio: f64,
     worst_seed: u64,
     /// Seeds, what went wrong, and how.
@@ -227,6 +224,9 @@ fn check(kind: AlgorithmKind, params: &Params) -> Tally {
         let outcome = r.report.outcome;
         tally.maps += 1;
         tally.goal += usize::from(outcome == Outcome::Goal);
+        if outcome == Outcome::Goal {
+            tally.longest_goal = tally.longest_goal.max(r.report.steps);
+        }
         tally.unreachable += usize::from(outcome == Outcome::Unreachable);
         match verdict {
             Reachable::Yes => {
@@ -287,7 +287,7 @@ fn row(kind: AlgorithmKind, t: &Tally) -> String {
         "-".to_string()
     };
     format!(
-        "{:<9} {:>4} {:>9} {:>4} {:>6} | {:>4} {:>11} | {:>6} {:>10} {:>10} | {worst}",
+        "{:<9} {:>4} {:>9} {:>4} {:>6} | {:>4} {:>11} {:>7} | {:>6} {:>10} {:>10} | {worst}",
         kind.name(),
         t.maps,
         t.reachable,
@@ -295,6 +295,7 @@ fn row(kind: AlgorithmKind, t: &Tally) -> String {
         t.unsure,
         t.goal,
         t.unreachable,
+        t.longest_goal,
         t.count(Failure::Missed),
         t.count(Failure::Unreported),
         t.count(Failure::OverBound),
@@ -312,7 +313,7 @@ fn check_all(params: &Params) -> Vec<Tally> {
         handles.into_iter().map(|h| h.join().expect("no panic")).collect()
     });
     eprintln!(
-        "car {} x {}, {MAPS} maps: algorithm maps reachable no unsure | goal unreachable | missed unreported over-bound | worst path/bound",
+        "car {} x {}, {MAPS} maps: algorithm maps reachable no unsure | goal unreachable longest | missed unreported over-bound | worst path/bound",
         params.car_length, params.car_width
     );
     for (&kind, t) in COMPLETE.iter().zip(&tallies) {
@@ -326,49 +327,59 @@ fn check_all(params: &Params) -> Vec<Tally> {
     tallies
 }
 
-/// Failures measured today with [`small_car_params`] (missed, unreported,
-/// over the bound; their causes are in the module docs); an algorithm not
-/// listed, a TangentBug too, must have none. Issue 13 asks for none at
-/// all: these are ceilings, so a change that loses ground shows, and one
-/// that gains should lower them.
-fn ceilings(kind: AlgorithmKind) -> (usize, usize, usize) {
-    match kind {
-        AlgorithmKind::Bug1 => (5, 4, 3),
-        AlgorithmKind::Bug2 => (0, 6, 0),
-        AlgorithmKind::DistBug => (0, 1, 0),
-        AlgorithmKind::Alg1 | AlgorithmKind::Alg2 => (0, 9, 0),
-        _ => (0, 0, 0),
+/// Failures measured today per algorithm, (missed, unreported, over the
+/// bound), for the 2 × 2 car ([`point_car_params`]); their causes are in
+/// the module docs. An algorithm not listed, a TangentBug too, must have
+/// none. Issue 13 asks for none at all: these are ceilings, so a change
+/// that loses ground shows, and one that gains should lower them.
+const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
+    (AlgorithmKind::Bug1, (4, 1, 1)),
+    (AlgorithmKind::Bug2, (0, 22, 0)),
+    (AlgorithmKind::DistBug, (0, 19, 0)),
+    (AlgorithmKind::Alg1, (0, 22, 0)),
+    (AlgorithmKind::Alg2, (0, 24, 0)),
+];
+
+/// The same for the quarter-scale car ([`small_car_params`]), measured
+/// before Bug1's closest-point tolerance became the leave margin.
+const QUARTER_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
+    (AlgorithmKind::Bug1, (5, 4, 3)),
+    (AlgorithmKind::Bug2, (0, 6, 0)),
+    (AlgorithmKind::DistBug, (0, 1, 0)),
+    (AlgorithmKind::Alg1, (0, 9, 0)),
+    (AlgorithmKind::Alg2, (0, 9, 0)),
+];
+
+/// Runs every algorithm of [`COMPLETE`] with the car of `params` and
+/// holds each to its row of `today` (none: no failure at all).
+fn assert_at_most(params: &Params, today: &[(AlgorithmKind, (usize, usize, usize))]) {
+    let tallies = check_all(params);
+    for (&kind, t) in COMPLETE.iter().zip(&tallies) {
+        let now = (
+            t.count(Failure::Missed),
+            t.count(Failure::Unreported),
+            t.count(Failure::OverBound),
+        );
+        let most = today.iter().find(|(k, _)| *k == kind).map_or((0, 0, 0), |(_, c)| *c);
+        assert!(
+            now.0 <= most.0 && now.1 <= most.1 && now.2 <= most.2,
+            "{}: (missed, unreported, over bound) = {now:?}, was at most {most:?}",
+            kind.name()
+        );
     }
 }
 
 #[test]
 fn the_complete_algorithms_keep_their_guarantees() {
-    let tallies = check_all(&small_car_params());
-    for (&kind, t) in COMPLETE.iter().zip(&tallies) {
-        let today = (
-            t.count(Failure::Missed),
-            t.count(Failure::Unreported),
-            t.count(Failure::OverBound),
-        );
-        let (m, u, o) = ceilings(kind);
-        assert!(
-            today.0 <= m && today.1 <= u && today.2 <= o,
-            "{}: (missed, unreported, over bound) = {today:?}, was at most {:?}",
-            kind.name(),
-            (m, u, o)
-        );
-    }
+    assert_at_most(&point_car_params(), POINT_CAR_TODAY);
 }
 
-/// The 2 × 2 car ([`point_car_params`]): the follower's open-side circles
-/// never come back to a convex corner with it, so many runs end at the
-/// step limit. Run it to see the table.
+/// The quarter-scale car: fewer failures, but less point-like. Run it to
+/// see its table (about two minutes).
 #[test]
-#[ignore = "polyline Bug's follower loses convex corners with a 2 x 2 car"]
-fn a_two_by_two_car_keeps_the_guarantees() {
-    let tallies = check_all(&point_car_params());
-    let failures: usize = tallies.iter().map(|t| t.failures.len()).sum();
-    assert_eq!(failures, 0, "see the table");
+#[ignore = "the suite's car is the 2 x 2 one; this is the comparison"]
+fn a_quarter_scale_car_keeps_the_guarantees() {
+    assert_at_most(&small_car_params(), QUARTER_CAR_TODAY);
 }
 
 #[test]
@@ -400,7 +411,7 @@ fn segment_rect_distance_by_hand() {
 #[ignore = "a tool to look at one seed"]
 fn print_the_render_command() {
     let seed: u64 = std::env::var("GUARANTEES_SEED").map_or(0, |v| v.parse().expect("a seed"));
-    let map = island_map(seed, AlgorithmKind::Bug1, &small_car_params());
+    let map = island_map(seed, AlgorithmKind::Bug1, &point_car_params());
     let path = std::env::temp_dir().join(format!("island-{seed}.png"));
     bug_core::io::save_image_map(&map.scenario.map, &path).expect("map written");
     let (p, d) = (&map.scenario.params, Params::default());
