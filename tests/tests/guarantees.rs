@@ -69,6 +69,7 @@ const COMPLETE: &[AlgorithmKind] = &[
     AlgorithmKind::DistBug,
     AlgorithmKind::Alg1,
     AlgorithmKind::Alg2,
+    AlgorithmKind::TangentBug,
 ];
 
 /// The worst-case path bound an algorithm promises.
@@ -329,8 +330,7 @@ fn check_all(params: &Params) -> Vec<Tally> {
 
 /// Failures measured today per algorithm, (missed, unreported, over the
 /// bound), for the 2 × 2 car ([`point_car_params`]); their causes are in
-/// the module docs. An algorithm not listed, a TangentBug too, must have
-/// none. Issue 13 asks for none at all: these are ceilings, so a change
+/// the module docs. An algorithm not listed must have none. Issue 13 asks for none at all: these are ceilings, so a change
 /// that loses ground shows, and one that gains should lower them.
 const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
     (AlgorithmKind::Bug1, (4, 1, 1)),
@@ -338,6 +338,9 @@ const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
     (AlgorithmKind::DistBug, (0, 19, 0)),
     (AlgorithmKind::Alg1, (0, 22, 0)),
     (AlgorithmKind::Alg2, (0, 24, 0)),
+    // Every reachable goal reached; the curls leave 23 unreachable maps at
+    // the step limit, as they do the others.
+    (AlgorithmKind::TangentBug, (0, 23, 0)),
 ];
 
 /// The same for the quarter-scale car ([`small_car_params`]), measured
