@@ -330,7 +330,8 @@ fn check_all(params: &Params) -> Vec<Tally> {
 
 /// Failures measured today per algorithm, (missed, unreported, over the
 /// bound), for the 2 × 2 car ([`point_car_params`]); their causes are in
-/// the module docs. An algorithm not listed must have none. Issue 13 asks for none at all: these are ceilings, so a change
+/// the module docs. An algorithm not listed must have none. Issue 13
+/// asks for none at all: these are ceilings, so a change
 /// that loses ground shows, and one that gains should lower them.
 const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
     (AlgorithmKind::Bug1, (4, 1, 1)),
