@@ -250,13 +250,17 @@ fn legend_size(u: f64, ghost_label: &str) -> (f64, f64) {
 
 /// The top-left corner of the legend: of six places along the top and
 /// bottom edges (top right first), the one whose box hides the fewest
-/// markers, then the fewest trail points, so the legend keeps off S, T, H,
-/// L and the car whenever the picture has room for that.
+/// `markers` (S, T, H, L, the collision), then the fewest `shapes` (the
+/// car's and antennae's corners), then the fewest trail points, so the
+/// legend keeps off the markers whenever the picture has room for that.
+/// (Counted together, an antenna's many corners outweighed S and H: the
+/// legend covered them on the default map.)
 fn legend_corner(
     size: (f64, f64),
     picture: (f64, f64),
     u: f64,
     markers: &[(f64, f64)],
+    shapes: &[(f64, f64)],
     trail: &[(f64, f64)],
 ) -> (f64, f64) {
     let (box_w, box_h) = size;
@@ -282,7 +286,7 @@ fn legend_corner(
     ]
     .into_iter()
     .filter(|&(x0, y0)| x0 >= 0.0 && y0 >= 0.0)
-    .min_by_key(|&(x0, y0)| (hidden(x0, y0, markers), hidden(x0, y0, trail)))
+    .min_by_key(|&(x0, y0)| (hidden(x0, y0, markers), hidden(x0, y0, shapes), hidden(x0, y0, trail)))
     .unwrap_or((right.max(0.0), top))
 }
 
@@ -412,23 +416,23 @@ pub fn frame_to_svg(map: &OccupancyGrid, frame: &Frame, opts: &SvgOptions<'_>) -
     if opts.legend {
         // Text stays small on large pictures: the legend must not hide the map.
         let lu = u.min(4.0);
-        let mut markers: Vec<(f64, f64)> = [frame.start.position(), frame.goal]
+        let markers: Vec<(f64, f64)> = [frame.start.position(), frame.goal]
             .into_iter()
             .chain(frame.hits.iter().copied())
             .chain(frame.leaves.iter().copied())
             .chain(frame.collision)
-            .chain(frame.body.iter().copied())
             .map(|p| view.px(p))
             .collect();
-        markers.extend(
-            frame
-                .antennae
-                .iter()
-                .flat_map(|a| a.polygon.iter().map(|&p| view.px(p))),
-        );
+        let shapes: Vec<(f64, f64)> = frame
+            .body
+            .iter()
+            .copied()
+            .chain(frame.antennae.iter().flat_map(|a| a.polygon.iter().copied()))
+            .map(|p| view.px(p))
+            .collect();
         let trail: Vec<(f64, f64)> = frame.trail.iter().map(|&p| view.px(p)).collect();
         let size = legend_size(lu, opts.ghost_label);
-        let corner = legend_corner(size, (w, h), lu, &markers, &trail);
+        let corner = legend_corner(size, (w, h), lu, &markers, &shapes, &trail);
         legend(&mut s, corner, lu, opts.ghost_label);
     }
     s.push_str("</svg>\n");
@@ -443,13 +447,19 @@ mod tests {
     fn the_legend_keeps_off_the_markers() {
         let (size, picture, u) = ((100.0, 50.0), (400.0, 300.0), 1.0);
         // Nothing to hide: top right.
-        assert_eq!(legend_corner(size, picture, u, &[], &[]), (298.0, 2.0));
+        assert_eq!(legend_corner(size, picture, u, &[], &[], &[]), (298.0, 2.0));
         // The goal in the top-right corner: top left.
-        assert_eq!(legend_corner(size, picture, u, &[(350.0, 20.0)], &[]), (2.0, 2.0));
+        assert_eq!(legend_corner(size, picture, u, &[(350.0, 20.0)], &[], &[]), (2.0, 2.0));
+        // Many antenna corners top right do not outweigh S top left.
+        let antenna = [(340.0, 10.0), (360.0, 10.0), (340.0, 40.0), (360.0, 40.0)];
+        assert_eq!(
+            legend_corner(size, picture, u, &[(20.0, 20.0)], &antenna, &[]),
+            (298.0, 2.0)
+        );
         // Markers in both top corners, trail along the top middle: a bottom
         // place, right first (bottom edge above the caption: 300 − 50 − 6).
         let markers = [(350.0, 20.0), (20.0, 20.0)];
         let trail = [(200.0, 30.0)];
-        assert_eq!(legend_corner(size, picture, u, &markers, &trail), (298.0, 244.0));
+        assert_eq!(legend_corner(size, picture, u, &markers, &[], &trail), (298.0, 244.0));
     }
 }
