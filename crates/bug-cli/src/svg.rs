@@ -450,12 +450,17 @@ mod tests {
         assert_eq!(legend_corner(size, picture, u, &[], &[], &[]), (298.0, 2.0));
         // The goal in the top-right corner: top left.
         assert_eq!(legend_corner(size, picture, u, &[(350.0, 20.0)], &[], &[]), (2.0, 2.0));
-        // Many antenna corners top right do not outweigh S top left.
+        // A marker in every place but the top right, where an antenna's
+        // four corners are: the top right, as one marker outweighs them.
         let antenna = [(340.0, 10.0), (360.0, 10.0), (340.0, 40.0), (360.0, 40.0)];
-        assert_eq!(
-            legend_corner(size, picture, u, &[(20.0, 20.0)], &antenna, &[]),
-            (298.0, 2.0)
-        );
+        let others = [
+            (20.0, 20.0),
+            (200.0, 20.0),
+            (20.0, 270.0),
+            (200.0, 270.0),
+            (350.0, 270.0),
+        ];
+        assert_eq!(legend_corner(size, picture, u, &others, &antenna, &[]), (298.0, 2.0));
         // Markers in both top corners, trail along the top middle: a bottom
         // place, right first (bottom edge above the caption: 300 − 50 − 6).
         let markers = [(350.0, 20.0), (20.0, 20.0)];
