@@ -1,5 +1,6 @@
 //! The classic Bug family (issue 13) on the shipped maps at step 1.0:
-//! Bug0, Bug1, Bug2, DistBug, Alg1 and Alg2 on polyline Bug's follower.
+//! Bug0, Bug1, Bug2, DistBug, Alg1, Alg2 and TangentBug on polyline Bug's
+//! follower.
 //! Every traced pose goes through the independent overlap checker, every
 //! trace must be piecewise straight, and each outcome is checked against
 //! what the map allows. Rule-specific facts are measured from the report
