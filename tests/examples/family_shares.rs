@@ -26,7 +26,13 @@ fn main() {
         std::process::exit(2);
     });
     for kind in kinds {
-        for family in [Family::Doorway, Family::Rectangles, Family::Rooms, Family::Slit, Family::Boxed] {
+        for family in [
+            Family::Doorway,
+            Family::Rectangles,
+            Family::Rooms,
+            Family::Slit,
+            Family::Boxed,
+        ] {
             shares(kind, family, fov);
         }
     }

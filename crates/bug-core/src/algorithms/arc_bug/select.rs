@@ -180,19 +180,19 @@ impl ArcBug {
     }
 
     /// [`ArcBug::escape`] with its free length.
+    /// The straight line wins ties, then the earlier tentacle.
     pub(super) fn escape_free(&self, v: &View<'_>, mode: Mode) -> (f64, Choice) {
-        self.escapes(v, mode)
-            .into_iter()
-            .fold(None, |best: Option<(f64, Choice)>, (free, c)| match best {
-                Some(b) if free <= b.0 => Some(b),
-                _ => Some((free, c)),
-            })
-            .unwrap_or((0.0, self.straight_choice(mode)))
+        let mut escapes = self.escapes(v, mode);
+        let straight = escapes.next().unwrap_or((0.0, self.straight_choice(mode)));
+        escapes.fold(
+            straight,
+            |best, (free, c)| if free <= best.0 { best } else { (free, c) },
+        )
     }
 
     /// The straight line and every tentacle, each with its free length
     /// (straight first, then the tentacles in set order).
-    fn escapes(&self, v: &View<'_>, mode: Mode) -> Vec<(f64, Choice)> {
+    fn escapes<'v>(&'v self, v: &'v View<'_>, mode: Mode) -> impl Iterator<Item = (f64, Choice)> + 'v {
         let s = &self.sizes;
         let straight = (self.straight_free(&v.local, s.horizon), self.straight_choice(mode));
         let arcs = v
@@ -200,13 +200,13 @@ impl ArcBug {
             .iter()
             .zip(&v.set.tentacles)
             .enumerate()
-            .map(|(i, (pred, t))| {
+            .map(move |(i, (pred, t))| {
                 let free = pred
                     .free_length
                     .min(free_length_local(&v.remembered, t, s.spacing, s.horizon, &s.plan));
                 (free, self.arc(t.side, t.radius, mode, Some(i)))
             });
-        core::iter::once(straight).chain(arcs).collect()
+        core::iter::once(straight).chain(arcs)
     }
 
     /// Whether the real body is nearer than `swing_room` to a sensed or
@@ -239,7 +239,6 @@ impl ArcBug {
                 .fold(s.swing_room, f64::min)
         };
         self.escapes(v, mode)
-            .into_iter()
             .filter(|&(free, _)| free >= s.turn_room)
             .map(|(free, c)| (room(c.motion), free, c))
             .fold(None, |best: Option<(f64, f64, Choice)>, (r, free, c)| match best {
