@@ -5,6 +5,7 @@
 
 extern crate alloc;
 
+mod algorithms;
 mod api;
 mod common;
 mod editing;
