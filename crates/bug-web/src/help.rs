@@ -90,6 +90,12 @@ pub const IMAGES: &[(&str, &[u8])] = &[
     ("img/arc-run.png", include_bytes!("../help/img/arc-run.png")),
     ("img/parameters.png", include_bytes!("../help/img/parameters.png")),
     ("img/sizing.png", include_bytes!("../help/img/sizing.png")),
+    ("img/bug0-run.png", include_bytes!("../help/img/bug0-run.png")),
+    ("img/bug1-run.png", include_bytes!("../help/img/bug1-run.png")),
+    ("img/bug2-run.png", include_bytes!("../help/img/bug2-run.png")),
+    ("img/dist-bug-run.png", include_bytes!("../help/img/dist-bug-run.png")),
+    ("img/alg1-run.png", include_bytes!("../help/img/alg1-run.png")),
+    ("img/alg2-run.png", include_bytes!("../help/img/alg2-run.png")),
 ];
 
 /// The page with this id.
