@@ -52,25 +52,39 @@ export async function key(page, k) {
 }
 
 /**
- * Chooses `name` in Run → Algorithm with the mouse, at the row where
- * `state().algorithms` (the menu's order) puts it; the choice is checked
- * through `state()` and retried, since a slow frame can swallow a click.
+ * Chooses `name` in Run → Algorithm with the mouse. The entry's row is where
+ * `state().algorithms` (the menu's order) puts it, at `RUN.algorithmSub`'s
+ * first row plus `ROW` a row; the choice is checked through `state()`.
+ * A click that picks another entry tells how far off the row was, and the
+ * next try is moved by that many rows, so a long list (ten entries and
+ * more) whose rows are not exactly `ROW` apart is still hit. A click that
+ * picks nothing (a slow frame can swallow it) is retried where it was.
  */
 export async function chooseAlgorithm(page, name) {
-  const row = (await state(page)).algorithms.indexOf(name);
+  const { algorithms } = await state(page);
+  const row = algorithms.indexOf(name);
   if (row < 0) throw new Error(`Run → Algorithm has no entry ${name}`);
-  for (let attempt = 0; attempt < 3; attempt++) {
+  let y = RUN.algorithmSub.firstY + row * ROW;
+  const tried = [];
+  for (let attempt = 0; attempt < 4; attempt++) {
+    const before = (await state(page)).algorithm;
     await neutral(page);
     await click(page, MENU.run);
     await hover(page, RUN.algorithm);
     await hover(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY]);
-    await click(page, [RUN.algorithmSub.x, RUN.algorithmSub.firstY + row * ROW]);
-    if ((await state(page)).algorithm === name) {
+    await click(page, [RUN.algorithmSub.x, y]);
+    const got = (await state(page)).algorithm;
+    tried.push(`y ${Math.round(y)} → ${got}`);
+    if (got === name) {
       await neutral(page);
       return;
     }
+    // Clicking the entry already selected changes nothing either; twice
+    // unchanged at the same place is taken as that.
+    const unchanged = got === before && !(attempt > 0 && tried[attempt - 1] === tried[attempt]);
+    if (!unchanged) y += (row - algorithms.indexOf(got)) * ROW;
   }
-  throw new Error(`Run → Algorithm → ${name} (row ${row}) did not select it`);
+  throw new Error(`Run → Algorithm → ${name} (row ${row}) did not select it: ${tried.join('; ')}`);
 }
 
 /** Run → Map drawing → Clear map. */

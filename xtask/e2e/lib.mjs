@@ -23,7 +23,8 @@ export const config = {
   runTimeoutMs: 1000 * Number(process.env.BUGSIM_RUN_TIMEOUT_S ?? 900),
   chromium: process.env.BUGSIM_CHROMIUM ?? '/usr/bin/chromium',
   out: required('BUGSIM_OUT'),
-  algos: (process.env.BUGSIM_ALGOS ?? 'polyline-bug,arc-bug').split(',').filter(Boolean),
+  // The list is cargo xtask e2e's (its DEFAULT_ALGOS, or --algo): one place to edit.
+  algos: required('BUGSIM_ALGOS').split(',').filter(Boolean),
   wasm: required('BUGSIM_WASM'),
   maps: required('BUGSIM_MAPS'),
 };

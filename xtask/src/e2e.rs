@@ -10,7 +10,7 @@
 //! tests (`xtask/e2e/app.test.mjs`, node's test runner) in headless Chromium
 //! once per rendering backend: WebGL2 (SwiftShader, the base flags) with the
 //! full suite, and WebGPU (Vulkan on SwiftShader) with the smoke suite — the
-//! page loads and draws on WebGPU and each default run advances and animates
+//! page loads and draws on WebGPU and the patent pair's default runs advance and animate
 //! for a few seconds; the backend-independent tests (drawing, import, reload,
 //! help) are skipped there, since a WebGPU frame on SwiftShader takes about a
 //! second (`--webgpu-full` runs the full suite on WebGPU too). Screenshots and
@@ -34,6 +34,15 @@ const CHROMIUM: &str = "/usr/bin/chromium";
 const DEFAULT_MAP: &str = "maps/default.png";
 const DEFAULT_START: &str = "120,200,0";
 const DEFAULT_GOAL: &str = "400,200";
+/// The algorithms the browser runs to the goal by default, on the default
+/// map and on the drawn one: the patent's pair and the classic Bug2.
+/// Each costs a reference run and two browser runs (BENCHMARKS.md, "Web").
+const DEFAULT_ALGOS: &[&str] = &["polyline-bug", "arc-bug", "bug2"];
+/// The algorithms the WebGPU smoke suite watches animate, of those asked
+/// for: the patent's pair. What it checks (the backend draws and animates
+/// a run) does not depend on the algorithm, and each run costs about 50 s
+/// of SwiftShader frames there.
+const SMOKE_ALGOS: &[&str] = &["polyline-bug", "arc-bug"];
 
 /// A rendering path of wgpu in the browser.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -58,7 +67,7 @@ impl Backend {
 #[command(name = "cargo xtask e2e", about = "Browser end-to-end tests in headless Chromium")]
 pub struct E2eArgs {
     /// Algorithms whose default scenario is run and compared with `bugsim run`.
-    #[arg(long = "algo", value_name = "NAME", default_values_t = ["polyline-bug".to_string(), "arc-bug".to_string()])]
+    #[arg(long = "algo", value_name = "NAME", default_values = DEFAULT_ALGOS)]
     pub algos: Vec<String>,
     /// Backends to test (repeatable).
     #[arg(long = "backend", value_enum, default_values_t = [Backend::Webgl2, Backend::Webgpu])]
@@ -131,7 +140,7 @@ pub fn run(args: &[String]) -> Result<()> {
             .env("BUGSIM_RUN_TIMEOUT_S", opts.run_timeout.to_string())
             .env("BUGSIM_CHROMIUM", CHROMIUM)
             .env("BUGSIM_OUT", &out_dir)
-            .env("BUGSIM_ALGOS", opts.algos.join(","))
+            .env("BUGSIM_ALGOS", suite_algos(&opts.algos, suite).join(","))
             .env("BUGSIM_WASM", site_dir.join(format!("{}_bg.wasm", web::OUT_NAME)))
             .env("BUGSIM_MAPS", root.join("maps"))
             .status()
@@ -149,6 +158,17 @@ pub fn run(args: &[String]) -> Result<()> {
     }
     println!("e2e: all browser tests passed in {secs:.0} s; screenshots and measurements in target/e2e");
     Ok(())
+}
+
+/// The algorithms `suite` runs of those asked for: all on the full suite;
+/// on the smoke suite those of [`SMOKE_ALGOS`], or the first if none is.
+fn suite_algos<'a>(algos: &'a [String], suite: &str) -> Vec<&'a str> {
+    let all = algos.iter().map(String::as_str);
+    if suite == "full" {
+        return all.collect();
+    }
+    let smoke: Vec<_> = all.clone().filter(|a| SMOKE_ALGOS.contains(a)).collect();
+    if smoke.is_empty() { all.take(1).collect() } else { smoke }
 }
 
 /// Creates `dir`, removing the screenshots and JSON files an earlier run left there.
