@@ -68,6 +68,7 @@ const CLASSIC: &[(AlgorithmKind, &str)] = &[
     (AlgorithmKind::DistBug, "dist-bug-run.png"),
     (AlgorithmKind::Alg1, "alg1-run.png"),
     (AlgorithmKind::Alg2, "alg2-run.png"),
+    (AlgorithmKind::TangentBug, "tangent-bug-run.png"),
 ];
 
 /// A run of `kind` on the default map at step 1, to its end, with only the
