@@ -97,7 +97,10 @@ pub const IMAGES: &[(&str, &[u8])] = &[
     ("img/dist-bug-run.png", include_bytes!("../help/img/dist-bug-run.png")),
     ("img/alg1-run.png", include_bytes!("../help/img/alg1-run.png")),
     ("img/alg2-run.png", include_bytes!("../help/img/alg2-run.png")),
-    ("img/tangent-bug-run.png", include_bytes!("../help/img/tangent-bug-run.png")),
+    (
+        "img/tangent-bug-run.png",
+        include_bytes!("../help/img/tangent-bug-run.png"),
+    ),
 ];
 
 /// The page with this id.
