@@ -278,6 +278,6 @@ fn algorithm_names_parse_and_the_error_lists_them() {
     let e = "warp-bug".parse::<AlgorithmKind>().expect_err("unknown");
     assert_eq!(
         e.to_string(),
-        "unknown algorithm 'warp-bug' (known: go-to-goal, polyline-bug, arc-bug, bug0, bug1, bug2, dist-bug, alg1, alg2)"
+        "unknown algorithm 'warp-bug' (known: go-to-goal, polyline-bug, arc-bug, bug0, bug1, bug2, dist-bug, alg1, alg2, tangent-bug)"
     );
 }
