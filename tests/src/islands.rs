@@ -3,7 +3,7 @@
 //! (tests/tests/guarantees.rs). Each map comes from a u64 seed through
 //! proptest's ChaCha `TestRng`, as the [`crate::families`] do.
 //!
-//! - The car is given ([`point_car_params`], [`small_car_params`]); the
+//! - The car is given ([`point_car_params`]); the
 //!   map's clearances come from its antennae ([`Clearances`]).
 //! - 2–8 axis-aligned rectangles 8–60 a side on [`ISLAND_W`] ×
 //!   [`ISLAND_H`] cells of side 1, whole-numbered corners, so each is
@@ -17,12 +17,11 @@
 //!   ([`RING_THICK`] thick) encloses T, or S on odd such seeds: the goal
 //!   cannot be reached. The ring is not convex and is not an island.
 
-use bug_core::map::GridEdit;
 use bug_core::prelude::*;
 use proptest::prelude::RngExt;
 use proptest::test_runner::{RngAlgorithm, TestRng};
 
-use crate::random::{Rect, rect_distance};
+use crate::random::{Rect, fill_world_rect as fill, rect_distance};
 
 /// Width of the island maps, cells of side 1.
 pub const ISLAND_W: u32 = 320;
@@ -44,31 +43,6 @@ fn shrunk(sets: &[(&str, f64)]) -> Params {
     }
     p.validate().expect("the shrunk car is valid");
     p
-}
-
-/// The patent's car and antennae scaled by ¼ (a 7.5 × 6 body, Dscs 6,
-/// Dscb 6.5, the front rectangle 20 × 13, a straight phase of 5, arc
-/// Bug's rectangles 8 and 9.5 wide and 16.25 long) at `fov_deg = 360`,
-/// step 0.5, a sensor range of 40 and a step limit of 40 000: the
-/// follower's own proportions, for comparison with [`point_car_params`].
-pub fn small_car_params() -> Params {
-    let k = 0.25;
-    shrunk(&[
-        ("car_length", 30.0 * k),
-        ("car_width", 24.0 * k),
-        ("small_arc_radius", 24.0 * k),
-        ("large_arc_radius", 26.0 * k),
-        ("rect_length", 80.0 * k),
-        ("rect_width", 52.0 * k),
-        ("straight_distance", 20.0 * k),
-        ("small_rect_width", 32.0 * k),
-        ("large_rect_width", 38.0 * k),
-        ("rect_antenna_length", 65.0 * k),
-        ("fov_deg", 360.0),
-        ("sensor_range", 40.0),
-        ("step", 0.5),
-        ("max_steps", 40_000.0),
-    ])
 }
 
 /// A 2 × 2 car at `fov_deg = 360`, step 0.5 (`step < car_width / 2`
@@ -161,18 +135,6 @@ fn seeded(seed: u64) -> TestRng {
 /// A whole number in [lo, hi].
 fn whole(rng: &mut TestRng, lo: f64, hi: f64) -> f64 {
     rng.random_range(lo as i64..=hi as i64) as f64
-}
-
-/// Fills world rectangle `r` of a map `rows` high with `value`.
-fn fill(e: &mut GridEdit<'_>, rows: i64, r: &Rect, value: bool) {
-    // World y up, image rows down.
-    e.fill_rect(
-        r.0 as i64,
-        rows - r.3 as i64,
-        r.1 as i64 - 1,
-        rows - 1 - r.2 as i64,
-        value,
-    );
 }
 
 /// The island map of `seed` for the car of `params`, run by `kind`.

@@ -1,6 +1,7 @@
 //! The random rectangle maps both Bug suites run on: the same strategy and,
 //! with the suites' fixed seed, the same 500 maps for every algorithm.
 
+use bug_core::map::GridEdit;
 use bug_core::prelude::*;
 use proptest::prelude::*;
 
@@ -14,6 +15,18 @@ pub const RANDOM_H: u32 = 240;
 /// Start and goal keep this clear of every rectangle and the border, so
 /// the car can turn at the start and stop at the goal.
 pub const RANDOM_CLEAR: f64 = 30.0;
+
+/// Fills world rectangle `r` of a map `rows` high with `value` (world y
+/// up, image rows down).
+pub fn fill_world_rect(e: &mut GridEdit<'_>, rows: i64, r: &Rect, value: bool) {
+    e.fill_rect(
+        r.0 as i64,
+        rows - r.3 as i64,
+        r.1 as i64 - 1,
+        rows - 1 - r.2 as i64,
+        value,
+    );
+}
 
 /// Distance from `p` to rectangle `r` (0 inside it).
 pub fn rect_distance(p: Point, r: &Rect) -> f64 {
@@ -47,14 +60,7 @@ pub fn random_scenario(kind: AlgorithmKind) -> impl Strategy<Value = Scenario> {
             let rows = i64::from(RANDOM_H);
             map.edit(|e| {
                 for r in &rects {
-                    // World y up, image rows down.
-                    e.fill_rect(
-                        r.0 as i64,
-                        rows - r.3 as i64,
-                        r.1 as i64 - 1,
-                        rows - 1 - r.2 as i64,
-                        true,
-                    );
+                    fill_world_rect(e, rows, r, true);
                 }
             });
             let params = Params {

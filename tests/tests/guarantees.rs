@@ -45,16 +45,13 @@
 //!   laps when its way back passed the closest point 0.56–0.9 farther from
 //!   T than on the lap, outside the one-step tolerance (0.5) Bug1 had; the
 //!   tolerance is now the leave margin (`classic::bug1`).
-//!
-//! The quarter-scale car (`small_car_params`, ignored test) has fewer
-//! curls; it also oscillates between two islands on a few maps.
 
 use core::f64::consts::PI;
 
 use bug_core::prelude::*;
 use bug_core::reach::{Reachable, reach_scenario};
 use bug_tests::checker::assert_no_overlap;
-use bug_tests::islands::{Clearances, IslandMap, island_map, point_car_params, small_car_params};
+use bug_tests::islands::{Clearances, IslandMap, island_map, point_car_params};
 use bug_tests::random::{Rect, rect_distance};
 use bug_tests::run;
 
@@ -344,16 +341,6 @@ const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
     (AlgorithmKind::TangentBug, (0, 23, 0)),
 ];
 
-/// The same for the quarter-scale car ([`small_car_params`]), measured
-/// before Bug1's closest-point tolerance became the leave margin.
-const QUARTER_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
-    (AlgorithmKind::Bug1, (5, 4, 3)),
-    (AlgorithmKind::Bug2, (0, 6, 0)),
-    (AlgorithmKind::DistBug, (0, 1, 0)),
-    (AlgorithmKind::Alg1, (0, 9, 0)),
-    (AlgorithmKind::Alg2, (0, 9, 0)),
-];
-
 /// Runs every algorithm of [`COMPLETE`] with the car of `params` and
 /// holds each to its row of `today` (none: no failure at all).
 fn assert_at_most(params: &Params, today: &[(AlgorithmKind, (usize, usize, usize))]) {
@@ -378,14 +365,6 @@ fn the_complete_algorithms_keep_their_guarantees() {
     assert_at_most(&point_car_params(), POINT_CAR_TODAY);
 }
 
-/// The quarter-scale car: fewer failures, but less point-like. Run it to
-/// see its table (about two minutes).
-#[test]
-#[ignore = "the suite's car is the 2 x 2 one; this is the comparison"]
-fn a_quarter_scale_car_keeps_the_guarantees() {
-    assert_at_most(&small_car_params(), QUARTER_CAR_TODAY);
-}
-
 #[test]
 fn segment_rect_distance_by_hand() {
     let r = (0.0, 10.0, 0.0, 10.0);
@@ -406,32 +385,4 @@ fn segment_rect_distance_by_hand() {
     // (10, 10) lies 8 / √2 from the line x + y = 28, beside the segment.
     assert!((d - 4.0 * 2f64.sqrt()).abs() < 1e-9, "{d}");
     assert!((grown_perimeter(&r, 1.0) - (40.0 + 2.0 * PI)).abs() < 1e-12);
-}
-
-/// Writes island map `GUARANTEES_SEED` to `$TMPDIR/island-SEED.png` and
-/// prints the `bugsim render` line that replays it (`cargo test -p
-/// bug-tests --test guarantees -- --ignored --nocapture`).
-#[test]
-#[ignore = "a tool to look at one seed"]
-fn print_the_render_command() {
-    let seed: u64 = std::env::var("GUARANTEES_SEED").map_or(0, |v| v.parse().expect("a seed"));
-    let map = island_map(seed, AlgorithmKind::Bug1, &point_car_params());
-    let path = std::env::temp_dir().join(format!("island-{seed}.png"));
-    bug_core::io::save_image_map(&map.scenario.map, &path).expect("map written");
-    let (p, d) = (&map.scenario.params, Params::default());
-    let sets: String = bug_core::params::PARAM_NAMES
-        .iter()
-        .filter(|k| p.get(k) != d.get(k))
-        .map(|k| format!(" --set {k}={}", p.get(k).expect("a key")))
-        .collect();
-    let (s, t) = (map.scenario.start, map.scenario.goal);
-    eprintln!(
-        "bugsim render --map {} --algo ALGO --start {},{},{}  --goal {},{}{sets} --png island-{seed}.png",
-        path.display(),
-        s.x,
-        s.y,
-        s.theta.to_degrees(),
-        t.x,
-        t.y
-    );
 }
