@@ -2,6 +2,8 @@
 //! leave test measured on this cycle's view, Bug1's end of the
 //! circumnavigation and the turn round at a remembered point.
 
+use core::f64::consts::PI;
+
 use crate::action::Mode;
 use crate::algorithms::classic::{Rule, closest_along};
 use crate::algorithms::{Circuit, LeaveView};
@@ -97,6 +99,16 @@ impl PolylineBug {
         self.circuit = Some(round);
         self.lap.clear();
         self.lap.push(v.pose.position());
-        State::AvoidTurn { turned: 0.0 }
+        // The car heads along the boundary with it on the old side: where
+        // the guard lets it, it turns round (half a turn at least) before
+        // it walks, else it would walk on with the boundary on the wrong
+        // side and approach-turn toward open space. Where it cannot turn
+        // (a large car beside a wall) it walks on as it did before.
+        let turned = if self.can_rotate(&v.pose, round.avoid_side().sign() * PI) {
+            -PI
+        } else {
+            0.0
+        };
+        State::AvoidTurn { turned }
     }
 }

@@ -67,7 +67,12 @@
 //! the run `unreachable`. One is not enough: a follower that slipped
 //! through a door onto a neighbouring wall can close a loop that looks
 //! like one. A follower that never closes a second such lap runs into
-//! the step limit, never into a false `unreachable`.
+//! the step limit, never into a false `unreachable`. Turning round means
+//! the avoid-turn turns at least half a turn before the car walks again,
+//! where the guard lets it: the car arrives heading along the boundary
+//! with it on the side just given up, and walking on would approach-turn
+//! toward open space (a small car curled there for ever). Where the guard
+//! forbids the half turn the car walks on as the avoid-turn lets it.
 //!
 //! # Doorways (our reading; issue 12)
 //! The patent's half-discs are 48 and 52 across, twice the car's width:
