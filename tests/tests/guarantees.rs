@@ -28,23 +28,16 @@
 //! it (S and T keep 2d from it), else not at all. Every trace also goes
 //! through the independent overlap checker.
 //!
-//! # What does not hold today
-//! The guarantees fail on some maps (the counts are pinned as ceilings,
-//! [`POINT_CAR_TODAY`]). What the renders and traces show:
-//! - **Curls** (the step limits, reachable or not): polyline Bug's
-//!   open-side rule approach-turns at once when the corridor 20°–90° toward
-//!   the obstacle is free for the Dscb diameter, and ends that turn after
-//!   20° when the corridor ahead is free. Away from a wall both are free
-//!   at once, so the car alternates an approach-turn of 20° or more with
-//!   one straight step of 0.5: a curl of about the body's half-diagonal
-//!   that adds path but no progress. Past a convex corner the car can curl
-//!   on the spot for ever: of the 95 step limits measured (at a limit of
-//!   40 000, before the Bug1 fix below), 94 spent their last 3000 poses in
-//!   a box under 4 × 4.
-//! - **Bug1's way back** (over the bound): the car drove one or two more
-//!   laps when its way back passed the closest point 0.56–0.9 farther from
-//!   T than on the lap, outside the one-step tolerance (0.5) Bug1 had; the
-//!   tolerance is now the leave margin (`classic::bug1`).
+//! # What used to fail
+//! Until the follower turned round properly after a closed lap
+//! (`PolylineBug::turn_round_here`), the runs inside a ring (round S) or
+//! round one (round T) ended at the step limit: the car walked on with the
+//! boundary on the side it had just given up, approach-turned toward open
+//! space and curled there (94 of 95 step limits spent their last 3000
+//! poses in a box under 4 × 4). Bug1 went over its bound when its way back
+//! passed the closest point farther than the one-step tolerance it had;
+//! the tolerance is now the leave margin (`classic::bug1`). Nothing fails
+//! now, and [`assert_none_fails`] holds every algorithm to that.
 
 use core::f64::consts::PI;
 
@@ -325,44 +318,31 @@ fn check_all(params: &Params) -> Vec<Tally> {
     tallies
 }
 
-/// Failures measured today per algorithm, (missed, unreported, over the
-/// bound), for the 2 × 2 car ([`point_car_params`]); their causes are in
-/// the module docs. An algorithm not listed must have none. Issue 13
-/// asks for none at all: these are ceilings, so a change
-/// that loses ground shows, and one that gains should lower them.
-const POINT_CAR_TODAY: &[(AlgorithmKind, (usize, usize, usize))] = &[
-    (AlgorithmKind::Bug1, (4, 1, 1)),
-    (AlgorithmKind::Bug2, (0, 22, 0)),
-    (AlgorithmKind::DistBug, (0, 19, 0)),
-    (AlgorithmKind::Alg1, (0, 22, 0)),
-    (AlgorithmKind::Alg2, (0, 24, 0)),
-    // Every reachable goal reached; the curls leave 23 unreachable maps at
-    // the step limit, as they do the others.
-    (AlgorithmKind::TangentBug, (0, 23, 0)),
-];
-
 /// Runs every algorithm of [`COMPLETE`] with the car of `params` and
-/// holds each to its row of `today` (none: no failure at all).
-fn assert_at_most(params: &Params, today: &[(AlgorithmKind, (usize, usize, usize))]) {
+/// asserts that none misses a reachable goal, leaves an unreachable one
+/// unreported, or drives past its bound.
+fn assert_none_fails(params: &Params) {
     let tallies = check_all(params);
     for (&kind, t) in COMPLETE.iter().zip(&tallies) {
-        let now = (
+        let first = t.failures.first().map_or(String::new(), |(_, f)| f.clone());
+        assert!(
+            t.failures.is_empty(),
+            "{}: {} missed, {} unreported, {} over the bound; first: {first}",
+            kind.name(),
             t.count(Failure::Missed),
             t.count(Failure::Unreported),
             t.count(Failure::OverBound),
         );
-        let most = today.iter().find(|(k, _)| *k == kind).map_or((0, 0, 0), |(_, c)| *c);
-        assert!(
-            now.0 <= most.0 && now.1 <= most.1 && now.2 <= most.2,
-            "{}: (missed, unreported, over bound) = {now:?}, was at most {most:?}",
-            kind.name()
-        );
+        // The maps test something: both verdicts occur, and the bounds
+        // count obstacles on some runs.
+        assert!(t.reachable > 0 && t.unreachable_maps > 0, "{}", kind.name());
+        assert!(bound_for(kind).is_none() || t.bounded > 0, "{}", kind.name());
     }
 }
 
 #[test]
 fn the_complete_algorithms_keep_their_guarantees() {
-    assert_at_most(&point_car_params(), POINT_CAR_TODAY);
+    assert_none_fails(&point_car_params());
 }
 
 #[test]
