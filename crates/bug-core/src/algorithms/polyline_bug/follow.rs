@@ -156,6 +156,8 @@ impl PolylineBug {
     }
 
     pub(super) fn avoid_turn(&mut self, v: &View, c: Circuit, turned: f64) -> Step {
+        // A contact: the boundary is found again.
+        self.opening_missed = false;
         let full = 2.0 * PI;
         // The cheap tests first: all three are pure, so their order
         // changes no answer.
@@ -189,7 +191,10 @@ impl PolylineBug {
         let left = self.straight_distance - walked;
         // The boundary opens on the obstacle's side (a doorway's mouth, a
         // corner): approach-turn now, not after the rest of the segment.
-        if left <= 1e-12 || (walked > 0.0 && v.side_open(self)) {
+        if left <= 1e-12 {
+            self.opening_missed = false;
+        }
+        if left <= 1e-12 || (walked > 0.0 && !self.opening_missed && v.side_open(self)) {
             return Transition::Enter(State::ApproachTurn {
                 turned: 0.0,
                 into_gap: v.side_open(self),
@@ -263,6 +268,7 @@ impl PolylineBug {
         }
         let remaining = self.approach_angle - turned;
         if remaining <= 1e-12 || (into_gap && turned >= OPEN_SIDE_FIRST && v.ahead_open(self)) {
+            self.opening_missed = into_gap && remaining <= 1e-12;
             return Transition::Enter(State::Straight { walked: 0.0 });
         }
         let sign = c.approach_side().sign();

@@ -318,6 +318,12 @@ pub struct PolylineBug {
     retrace: Vec<Motion>,
     /// This cycle's motion retraces one: not to be recorded.
     retracing: bool,
+    /// The last approach-turn into an opening turned its whole angle
+    /// without finding the way ahead open: the opening was a misreading
+    /// (with a 180° view, the side the sensor did not see), so the
+    /// straight segment after it walks its full length before the side
+    /// may open again (else the car turns round on the spot).
+    opening_missed: bool,
     /// Closed laps from the current H that separated the car from T.
     separating_laps: u32,
     /// The leave rule: VisBug or DistBug, both a margin closer to T than
@@ -398,6 +404,7 @@ impl PolylineBug {
             open_side: 2.0 * params.large_arc_radius,
             retrace: Vec::new(),
             retracing: false,
+            opening_missed: false,
             separating_laps: 0,
             leave: VisOrDist {
                 dist: DistBug {
