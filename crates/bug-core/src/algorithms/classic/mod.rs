@@ -131,6 +131,15 @@ impl Rule {
         matches!(self, Rule::DistBug(_) | Rule::TangentBug(_))
     }
 
+    /// Whether a loop of the following that closes away from H (the
+    /// follower slipped onto a neighbouring obstacle and circles it)
+    /// starts the following afresh there. TangentBug's d_followed belongs
+    /// to the obstacle followed: carried over from the one left behind,
+    /// it can forbid every leave from the one now circled.
+    pub fn restarts_on_loops(&self) -> bool {
+        matches!(self, Rule::TangentBug(_))
+    }
+
     /// What a closed lap means.
     pub fn laps(&self) -> Laps {
         match self {

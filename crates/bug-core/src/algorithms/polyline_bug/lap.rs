@@ -13,6 +13,9 @@ use crate::action::Outcome;
 use crate::geom::{Point, Side, distance};
 
 use super::{LAP_SPACING, PolylineBug, State, View};
+
+/// The least path, in lap radii, of a loop that closes away from H.
+const LOOP_LENGTH: f64 = 8.0;
 use crate::algorithms::Circuit;
 
 /// Twice the signed area of the closed polygon (positive counter-clockwise).
@@ -65,9 +68,53 @@ impl PolylineBug {
         let here = v.pose.position();
         if self.lap.last().is_none_or(|q| distance(*q, here) >= LAP_SPACING) {
             self.lap.push(here);
+            if self.rule.restarts_on_loops()
+                && self.loop_closed_elsewhere()
+                && let Some(c) = self.circuit
+            {
+                self.restart_following(v, c);
+                return false;
+            }
         }
         let radius = self.lap_radius;
         self.circuit.as_mut().is_some_and(|c| c.observe(here, radius))
+    }
+
+    /// Whether the path since H has come back round to a point of itself
+    /// away from H: within `lap_radius` of a recorded point at least
+    /// `LOOP_LENGTH` lap radii of path back, having been more than twice
+    /// that far from it in between. Checked as each lap point is
+    /// recorded.
+    pub(super) fn loop_closed_elsewhere(&self) -> bool {
+        let Some((&here, before)) = self.lap.split_last() else {
+            return false;
+        };
+        let r = self.lap_radius;
+        let back = libm::ceil(LOOP_LENGTH * r / LAP_SPACING) as usize;
+        let Some(older) = before.len().checked_sub(back) else {
+            return false;
+        };
+        // Near H (point 0) the lap closure decides.
+        let hit = self.lap[0];
+        (1..older).any(|i| {
+            let p = self.lap[i];
+            distance(p, here) <= r
+                && distance(p, hit) > 2.0 * r
+                && before[i..].iter().any(|q| distance(*q, p) > 2.0 * r)
+        })
+    }
+
+    /// The following starts afresh here, round what the car now circles
+    /// (see [`Rule::restarts_on_loops`](crate::algorithms::classic::Rule::restarts_on_loops)):
+    /// a new H without a hit event (the car touched nothing new), the
+    /// rule's hit memory reset, the same side.
+    pub(super) fn restart_following(&mut self, v: &View, c: Circuit) {
+        let here = v.pose.position();
+        let _ = self.rule.on_hit(here, v.d_goal, self.last_leave_distance);
+        self.circuit = Some(Circuit::new(here, v.goal, c.obstacle));
+        self.separating_laps = 0;
+        self.lap.clear();
+        self.lap.push(here);
     }
 
     /// A closed lap. One lap that separates the car from T is not enough:
@@ -104,6 +151,57 @@ mod tests {
             v.reverse();
         }
         v
+    }
+
+    /// A follower whose lap is `path` (H first), points `LAP_SPACING`
+    /// apart as `lap_closed` records them.
+    fn following(path: &[Point]) -> PolylineBug {
+        let mut bug = PolylineBug::new(&crate::params::Params::default());
+        bug.lap = path.to_vec();
+        bug
+    }
+
+    /// `n` points from `a` toward `b`, one apart, `a` first.
+    fn line(a: Point, b: Point) -> alloc::vec::Vec<Point> {
+        let n = distance(a, b) as usize;
+        (0..n).map(|k| a + (b - a) * (k as f64 / n as f64)).collect()
+    }
+
+    /// The circle through `start` round `centre`, one apart, `start`
+    /// first, up to `turns` of a full turn.
+    fn circle(start: Point, centre: Point, turns: f64) -> alloc::vec::Vec<Point> {
+        let r = distance(start, centre);
+        let n = (2.0 * core::f64::consts::PI * r * turns) as usize;
+        let a0 = libm::atan2(start.y - centre.y, start.x - centre.x);
+        (0..=n)
+            .map(|k| {
+                let a = a0 - k as f64 / r;
+                Point::new(centre.x + r * libm::cos(a), centre.y + r * libm::sin(a))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_loop_away_from_h_is_found_and_a_lap_back_to_h_is_not() {
+        // The default lap radius is 26: a loop needs 8 × 26 of path.
+        let (h, far) = (Point::new(0.0, 0.0), Point::new(400.0, 0.0));
+        let mut path = line(h, far);
+        // Round a circle of radius 80 beside the way out, back to `far`.
+        let round = circle(far, Point::new(400.0, 80.0), 1.0);
+        let half = round.len() / 2;
+        path.extend_from_slice(&round[..half]);
+        assert!(!following(&path).loop_closed_elsewhere(), "half way round");
+        path.extend_from_slice(&round[half..]);
+        assert!(following(&path).loop_closed_elsewhere(), "round and back");
+        // Out and straight back to H: that is the lap closure's to judge.
+        let mut back = line(h, far);
+        back.extend(line(far, h));
+        back.push(h);
+        assert!(!following(&back).loop_closed_elsewhere());
+        // A short wiggle (under 8 lap radii of path) is no loop.
+        let mut wiggle = line(h, far);
+        wiggle.extend(circle(far, Point::new(400.0, 25.0), 1.0));
+        assert!(!following(&wiggle).loop_closed_elsewhere());
     }
 
     #[test]
