@@ -64,6 +64,7 @@ mod tests {
             step: 2.0,
             margin: 1.0,
             min_reach: 0.5,
+            follow_band: 2.0,
         });
         // Farther from T than H and than L(n−1): Bug0 does not care.
         assert!(b.leaves(&view(0.0, 2.0), true));

@@ -11,13 +11,18 @@
 //! - The closest point is the car's own position on the lap closest to T;
 //!   the way back is the shorter of the two ways round along the lap path
 //!   the car drove, and the car leaves at the first point of it no farther
-//!   from T than that closest point plus the leave margin, or a step if
-//!   that is more. The way back is driven again, not replayed: it passes
-//!   the closest point as near as the follower repeats itself, not within a
-//!   step. A tolerance of a step (0.5) made a 2 × 2 car pass 0.56–0.9
-//!   farther than the closest distance and drive one or two more laps
-//!   (tests/tests/guarantees.rs, seeds 48, 270); the margin is the rules'
-//!   own unit of "closer to T", below which a leave is no progress.
+//!   from T than that closest point plus the leave margin (or a step if
+//!   that is more) plus the follower's band (Dscb's radius less Dscs's).
+//!   The way back is driven again, not replayed, and often the other way
+//!   round: it passes the closest point as near as the follower repeats
+//!   itself, which is within its band, not within a step. A tolerance of
+//!   a step (0.5) made a 2 × 2 car pass 0.56–0.9 farther than the closest
+//!   distance and drive one or two more laps (tests/tests/guarantees.rs,
+//!   seeds 48, 270); the margin alone made the default car on maps/pocket,
+//!   coming back the other way, pass 1.2 farther and drive three more laps
+//!   (path 2 190 against 1 120). The margin is the rules' own unit of
+//!   "closer to T"; the band is how far the follower's distance from the
+//!   boundary wanders between a Dscs contact and Dscb clearing.
 //! - "Blocked toward T" is go-to-goal's hit test: a hit point less than a
 //!   leave margin closer to T than the leave point just left ends the run
 //!   `unreachable`.
@@ -46,7 +51,7 @@ pub struct Bug1 {
 impl Bug1 {
     /// Bug1 for `tuning`.
     pub fn new(tuning: Tuning) -> Self {
-        let tolerance = tuning.margin.max(tuning.step);
+        let tolerance = tuning.margin.max(tuning.step) + tuning.follow_band;
         Self {
             closest: ClosestPoint::new(tolerance),
             lapped: false,
@@ -79,7 +84,7 @@ impl Bug1 {
     }
 
     /// After the lap, leaves where d(X, T) is within the tolerance (the
-    /// margin, or a step if more) of the closest.
+    /// margin, or a step if more, plus the follower's band) of the closest.
     pub fn leaves(&self, v: &LeaveView) -> bool {
         self.lapped
             && self
@@ -113,6 +118,7 @@ mod tests {
             step: 1.0,
             margin: 1.0,
             min_reach: 0.25,
+            follow_band: 0.0,
         });
         assert_eq!(b.on_hit(100.0, f64::INFINITY), None);
         for d in [100.0, 80.0, 60.0, 90.0] {
@@ -123,6 +129,17 @@ mod tests {
         b.observe(&at(10.0)); // after the lap: not remembered
         assert!(b.leaves(&at(61.0)));
         assert!(!b.leaves(&at(61.1)));
+        // The follower's band widens the tolerance by as much.
+        let mut banded = Bug1::new(Tuning {
+            step: 1.0,
+            margin: 1.0,
+            min_reach: 0.25,
+            follow_band: 2.0,
+        });
+        banded.observe(&at(60.0));
+        banded.lapped = true;
+        assert!(banded.leaves(&at(63.0)));
+        assert!(!banded.leaves(&at(63.1)));
         // Left at 60 and hit again at 59.5: no progress, unreachable.
         assert_eq!(b.on_hit(59.5, 60.0), Some(Outcome::Unreachable));
         assert_eq!(b.on_hit(58.9, 60.0), None);
@@ -137,6 +154,7 @@ mod tests {
             step: 0.5,
             margin: 1.0,
             min_reach: 0.125,
+            follow_band: 0.0,
         });
         assert_eq!(b.on_hit(100.0, f64::INFINITY), None);
         b.observe(&at(60.0));

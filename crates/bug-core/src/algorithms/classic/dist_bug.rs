@@ -53,6 +53,7 @@ mod tests {
             step: 1.0,
             margin: 1.0,
             min_reach: 0.25,
+            follow_band: 2.0,
         });
         let at = |sight: f64, reach: f64| LeaveView {
             position: Point::new(130.0, 0.0),

@@ -80,6 +80,10 @@ pub struct Tuning {
     pub margin: f64,
     /// The free length toward T below which the car cannot move toward T.
     pub min_reach: f64,
+    /// How far the follower's distance from a boundary wanders: Dscb's
+    /// radius less Dscs's (it hits where Dscs touches and walks off where
+    /// Dscb clears).
+    pub follow_band: f64,
 }
 
 impl Tuning {
@@ -90,6 +94,7 @@ impl Tuning {
             step: params.step,
             margin: params.leave_margin,
             min_reach,
+            follow_band: (params.large_arc_radius - params.small_arc_radius).max(0.0),
         }
     }
 }

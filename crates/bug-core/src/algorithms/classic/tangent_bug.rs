@@ -180,6 +180,7 @@ mod tests {
             step: 1.0,
             margin: 1.0,
             min_reach: 0.25,
+            follow_band: 2.0,
         })
     }
 
