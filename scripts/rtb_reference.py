@@ -15,7 +15,9 @@ Run from anywhere: `python3 scripts/rtb_reference.py`. It
    grid-bug2` (median of as many runs inside one process, from its --json
    output) in this same run, and prints both and their ratio.
 
-`--no-csv` leaves the committed CSV alone (timing only); `--bugsim PATH`
+`--no-csv` leaves the committed CSV alone (timing only); `--install-only`
+stops after step 1 (`cargo xtask bench-peers` runs it as its own step, so a
+failed install says so); `--bugsim PATH`
 times a binary built already instead of `cargo run --release`; `--random N`
 also runs both sides on N random pairs of free cells of the house (seeded by
 `--seed`) and counts the paths that differ (a trap counts as the same when
@@ -65,10 +67,9 @@ def ensure_venv() -> None:
     )
     if probe.returncode != 0 or probe.stdout.strip() != TOOLBOX_VERSION:
         print(f"installing {TOOLBOX}=={TOOLBOX_VERSION} into {VENV.relative_to(ROOT)}", flush=True)
-        subprocess.run(
-            [str(venv_python()), "-m", "pip", "install", "--quiet", f"{TOOLBOX}=={TOOLBOX_VERSION}"],
-            check=True,
-        )
+        done = subprocess.run([str(venv_python()), "-m", "pip", "install", "--quiet", f"{TOOLBOX}=={TOOLBOX_VERSION}"])
+        if done.returncode != 0:
+            sys.exit(f"pip install {TOOLBOX}=={TOOLBOX_VERSION} into {VENV.relative_to(ROOT)} failed")
 
 
 def load_house():
@@ -194,12 +195,17 @@ def main() -> None:
     parser.add_argument("--random", type=int, default=0, help="also compare this many random pairs of free cells")
     parser.add_argument("--seed", type=int, default=1, help="seed of the random pairs")
     parser.add_argument("--no-csv", action="store_true", help="do not rewrite the reference CSV")
+    parser.add_argument("--install-only", action="store_true", help="make the venv and install the toolbox, then stop")
     args = parser.parse_args()
     if args.runs < 5:
         parser.error("--runs must be at least 5")
     if not inside_venv():
         ensure_venv()
+        if args.install_only:
+            return
         os.execv(str(venv_python()), [str(venv_python()), str(Path(__file__).resolve()), *sys.argv[1:]])
+    if args.install_only:
+        return
     peer(args)
 
 
