@@ -6,6 +6,7 @@ mod e2e;
 mod fuzz;
 mod maps;
 mod mcu;
+mod peers;
 mod serve;
 mod web;
 
@@ -39,7 +40,10 @@ fn run() -> Result<()> {
         Some("fuzz") => fuzz::run(&args),
         Some("deny") => deny::run(),
         Some("mcu") => mcu::run(),
-        Some(other) => bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu)"),
-        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu)"),
+        Some("bench-peers") => peers::run(&args),
+        Some(other) => {
+            bail!("unknown task '{other}' (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu, bench-peers)")
+        }
+        None => bail!("usage: cargo xtask <task> (tasks: gen-maps, ci, web, serve, e2e, fuzz, deny, mcu, bench-peers)"),
     }
 }
