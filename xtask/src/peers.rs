@@ -167,7 +167,9 @@ pub fn run(args: &[String]) -> Result<()> {
         println!("  {line}");
     }
     let toolbox_ms = rtb_median_ms(&rtb, "toolbox Bug2.run")?;
-    let grid_bug2_ms = rtb_median_ms(&rtb, "bugsim grid-bug2")?;
+    // bugsim's side from the script's ratio, not its time: the time is
+    // printed to 0.001 ms, two significant digits of a 0.02 ms run.
+    let rtb_ratio = rtb_ratio(&rtb)?;
 
     let rows = [
         Row {
@@ -201,13 +203,13 @@ pub fn run(args: &[String]) -> Result<()> {
         Row {
             figure: String::from("grid Bug2 / RTB Bug2, house br3→kitchen"),
             unit: "runs/s",
-            bugsim: 1e3 / grid_bug2_ms,
+            bugsim: 1e3 / toolbox_ms * rtb_ratio,
             peer: 1e3 / toolbox_ms,
             goal: None,
         },
     ];
     println!(
-        "\nbench-peers: medians of {} runs (IR-SIM {} {}, {} steps a run)",
+        "\nbench-peers: medians of {} runs ({} {}, {} steps a run)",
         opts.runs,
         irsim["package"].as_str().unwrap_or("ir-sim"),
         irsim["version"].as_str().unwrap_or("?"),
@@ -281,6 +283,21 @@ fn rtb_median_ms(text: &str, label: &str) -> Result<f64> {
         .with_context(|| format!("unreadable line of scripts/rtb_reference.py: {line}"))?;
     if !(value.is_finite() && value > 0.0) {
         bail!("scripts/rtb_reference.py timed {label} at {value} ms");
+    }
+    Ok(value)
+}
+
+/// The toolbox-over-bugsim ratio on rtb_reference.py's line
+/// `ratio toolbox / bugsim: Nx`, computed there from the unrounded times.
+fn rtb_ratio(text: &str) -> Result<f64> {
+    let value = text
+        .lines()
+        .find_map(|l| l.strip_prefix("ratio toolbox / bugsim:"))
+        .and_then(|v| v.trim().strip_suffix('x'))
+        .and_then(|v| v.trim().parse::<f64>().ok())
+        .context("scripts/rtb_reference.py printed no readable 'ratio toolbox / bugsim' line")?;
+    if !(value.is_finite() && value > 0.0) {
+        bail!("scripts/rtb_reference.py gave a ratio of {value}");
     }
     Ok(value)
 }
@@ -395,6 +412,8 @@ mod tests {
         assert_eq!(rtb_median_ms(text, "toolbox Bug2.run").ok(), Some(388.2));
         assert_eq!(rtb_median_ms(text, "bugsim grid-bug2").ok(), Some(0.033));
         assert!(rtb_median_ms("nothing here\n", "toolbox Bug2.run").is_err());
+        assert_eq!(rtb_ratio(text).ok(), Some(11810.0));
+        assert!(rtb_ratio("ratio toolbox / bugsim: fastx\n").is_err());
     }
 
     #[test]
