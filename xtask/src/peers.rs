@@ -376,9 +376,8 @@ fn cpu_model(cpuinfo: &str) -> Option<String> {
         .map(|(_, m)| m.trim().to_string())
 }
 
-/// Seconds since 1970 as `YYYY-MM-DD HH:MM:SS UTC` (the days-to-civil
-/// algorithm of H. Hinnant's `chrono`-compatible date library; no crate
-/// needed for one timestamp).
+/// Seconds since 1970 as `YYYY-MM-DD HH:MM:SS UTC`, by Howard Hinnant's
+/// `civil_from_days`: a date crate is not worth one timestamp a run.
 fn utc(secs: u64) -> String {
     let days = i64::try_from(secs / 86_400).unwrap_or(0);
     let rem = secs % 86_400;
