@@ -35,9 +35,10 @@ const DEFAULT_MAP: &str = "maps/default.png";
 const DEFAULT_START: &str = "120,200,0";
 const DEFAULT_GOAL: &str = "400,200";
 /// The algorithms the browser runs to the goal by default, on the default
-/// map and on the drawn one: the patent's pair and the classic Bug2.
-/// Each costs a reference run and two browser runs (BENCHMARKS.md, "Web").
-const DEFAULT_ALGOS: &[&str] = &["polyline-bug", "arc-bug", "bug2"];
+/// map and on the drawn one: the patent's pair and the classic Bug2 and
+/// TangentBug. Each costs a reference run and two browser runs
+/// (BENCHMARKS.md, "Web").
+const DEFAULT_ALGOS: &[&str] = &["polyline-bug", "arc-bug", "bug2", "tangent-bug"];
 /// The algorithms the WebGPU smoke suite watches animate, of those asked
 /// for: the patent's pair. What it checks (the backend draws and animates
 /// a run) does not depend on the algorithm, and each run costs about 50 s
