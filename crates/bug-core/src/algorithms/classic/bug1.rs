@@ -20,7 +20,7 @@
 //!   distance and drive one or two more laps (tests/tests/guarantees.rs,
 //!   seeds 48, 270); the margin alone made the default car on maps/pocket,
 //!   coming back the other way, pass 1.2 farther and drive three more laps
-//!   (path 2 190 against 1 120). The margin is the rules' own unit of
+//!   (path 2 190; with the band 825.5). The margin is the rules' own unit of
 //!   "closer to T"; the band is how far the follower's distance from the
 //!   boundary wanders between a Dscs contact and Dscb clearing.
 //! - "Blocked toward T" is go-to-goal's hit test: a hit point less than a

@@ -13,10 +13,10 @@ use crate::action::Outcome;
 use crate::geom::{Point, Side, distance};
 
 use super::{LAP_SPACING, PolylineBug, State, View};
+use crate::algorithms::Circuit;
 
 /// The least path, in lap radii, of a loop that closes away from H.
 const LOOP_LENGTH: f64 = 8.0;
-use crate::algorithms::Circuit;
 
 /// Twice the signed area of the closed polygon (positive counter-clockwise).
 fn double_area(poly: &[Point]) -> f64 {
