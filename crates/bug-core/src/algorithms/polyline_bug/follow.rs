@@ -26,10 +26,16 @@ impl PolylineBug {
             State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
         ) && let Some(c) = self.circuit
         {
-            let leave = match self.rule {
-                Rule::Patent => self.leave_holds(v, &c),
-                _ => self.classic_leave(v, &c),
-            };
+            // Both a leave and a turn round begin with a turn on the spot,
+            // which a car backed up to where it could not turn when it was
+            // there first must not take: the guard's memory of that place
+            // may be gone (`retrace`).
+            let may_turn = state != State::Retrace || self.retraced_to_turnable;
+            let leave = may_turn
+                && match self.rule {
+                    Rule::Patent => self.leave_holds(v, &c),
+                    _ => self.classic_leave(v, &c),
+                };
             if leave {
                 events.push(Event::Leave(v.pose.position()));
                 self.rule.on_leave(v.pose.position());
@@ -42,7 +48,7 @@ impl PolylineBug {
                     Laps::Circumnavigate => self.circumnavigated(v, c),
                     _ => self.close_lap(v, c),
                 };
-            } else if self.rule.turns_round(v.pose.position(), c.hit, self.lap_radius) {
+            } else if may_turn && self.rule.turns_round(v.pose.position(), c.hit, self.lap_radius) {
                 state = self.turn_round_here(v, c);
             }
         }
@@ -217,18 +223,30 @@ impl PolylineBug {
             .and_then(|d| self.straight(&v.pose, d, Mode::Straight))
         {
             Some(act) => Transition::Act(act, State::AvoidTurn { turned }),
-            None => Transition::Enter(State::Retrace),
+            None => {
+                // Here the memory judges: nothing undone yet.
+                self.retraced_to_turnable = true;
+                Transition::Enter(State::Retrace)
+            }
         }
     }
 
     /// Undoes the last motion of the following (the way in, which the body
-    /// swept clear) until the car can turn freely, then avoid-turns at
-    /// least `RETRACE_TURN`; stuck when nothing is left to undo.
+    /// swept clear) until the car can turn freely — now, and when it was
+    /// first there: backing up, the sensor does not see where the car goes,
+    /// and the memory may have forgotten what it saw there before (a room
+    /// map: an align-turn swung the rear into a wall 62 behind) — then
+    /// avoid-turns at least `RETRACE_TURN`; stuck when nothing is left to
+    /// undo.
     pub(super) fn retrace(&mut self, v: &View) -> Step {
-        if self.turnable_at(v.pose.position()) {
+        if self.retraced_to_turnable && self.turnable_at(v.pose.position()) {
             return Transition::Enter(State::AvoidTurn { turned: -RETRACE_TURN });
         }
-        let back = match self.retrace.pop() {
+        let (undo, turnable) = match self.retrace.pop() {
+            Some((motion, turnable)) => (Some(motion), turnable),
+            None => (None, false),
+        };
+        let back = match undo {
             Some(Motion::Straight { distance }) => self.straight(&v.pose, -distance, Mode::Straight),
             Some(Motion::Turn { angle }) => self.turn(&v.pose, -angle, Mode::AvoidTurn),
             _ => None,
@@ -236,6 +254,7 @@ impl PolylineBug {
         match back {
             Some(act) => {
                 self.retracing = true;
+                self.retraced_to_turnable = turnable;
                 Transition::Act(act, State::Retrace)
             }
             None => Transition::Enter(State::Finished(Outcome::Stuck)),

@@ -90,8 +90,11 @@
 //!   first heading whose corridor ahead is free that far;
 //! - a wedged car (its avoid-turn refused by the guard) steps ahead if the
 //!   corridor allows, else retraces its last motions (the way in, swept
-//!   clear by its own body) until it can turn freely, then avoid-turns at
-//!   least `RETRACE_TURN` before it may walk again.
+//!   clear by its own body) until it can turn freely — judged now and when
+//!   it was first there, since a car backing up does not see where it goes
+//!   and its memory may have forgotten it; it neither leaves nor turns round
+//!   before — then avoid-turns at least `RETRACE_TURN` before it may walk
+//!   again.
 //!
 //! The leave condition also needs the align-turn toward T to be allowed by
 //! the guard at X, so the car does not leave between the jambs.
@@ -314,8 +317,14 @@ pub struct PolylineBug {
     open_side: f64,
     /// The last motions of the boundary following, newest last (at most
     /// `RETRACE_MOTIONS`): the way back a wedged car retraces, which its
-    /// body swept clear on the way in.
-    retrace: Vec<Motion>,
+    /// body swept clear on the way in; each with whether the car could turn
+    /// where the motion began, judged then (a retrace ends only where it
+    /// could: the memory that judged it may have forgotten since, and a
+    /// car backing up does not see where it goes).
+    retrace: Vec<(Motion, bool)>,
+    /// The place the last retraced motion led back to was one where the
+    /// car could turn when it was first there.
+    retraced_to_turnable: bool,
     /// This cycle's motion retraces one: not to be recorded.
     retracing: bool,
     /// The last approach-turn into an opening turned its whole angle
@@ -403,6 +412,7 @@ impl PolylineBug {
             approach_angle: params.approach_angle_deg * PI / 180.0,
             open_side: 2.0 * params.large_arc_radius,
             retrace: Vec::new(),
+            retraced_to_turnable: true,
             retracing: false,
             opening_missed: false,
             separating_laps: 0,
@@ -428,7 +438,7 @@ impl PolylineBug {
     /// retracing ones themselves); other phases forget them, but for
     /// TangentBug's: its motion to goal ends beside obstacles it headed
     /// round, in corners the car may have to back out of.
-    fn record(&mut self, motion: Motion) {
+    fn record(&mut self, motion: Motion, from: Point) {
         let following = matches!(
             self.state,
             State::AvoidTurn { .. } | State::Straight { .. } | State::ApproachTurn { .. } | State::Retrace
@@ -439,7 +449,8 @@ impl PolylineBug {
             if self.retrace.len() == RETRACE_MOTIONS {
                 self.retrace.remove(0);
             }
-            self.retrace.push(motion);
+            let turnable = self.turnable_at(from);
+            self.retrace.push((motion, turnable));
         }
     }
 
@@ -509,7 +520,7 @@ impl Algorithm for PolylineBug {
             }
             let step = self.decide_state(&view, &mut events);
             if let Some((motion, mode)) = step.apply(&mut self.state) {
-                self.record(motion);
+                self.record(motion, p.pose.position());
                 return Decision {
                     events,
                     ..Decision::new(motion, mode)
