@@ -13,7 +13,7 @@ use crate::drive::Motion;
 use crate::geom::{Side, distance};
 
 use super::view::OPEN_SIDE_FIRST;
-use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, View};
+use super::{DRIVE_TOLERANCE, GO_QUANTUM, PolylineBug, RETRACE_TURN, State, Step, TANGENT_DRIVE_TOLERANCE, View};
 
 impl PolylineBug {
     /// The leave check and lap bookkeeping of the boundary following,
@@ -89,7 +89,12 @@ impl PolylineBug {
     }
 
     pub(super) fn go_to_goal(&mut self, v: &View, events: &mut Vec<Event>) -> Step {
-        if libm::fabs(v.aim_error) > DRIVE_TOLERANCE {
+        let tolerance = if v.aim == v.goal {
+            DRIVE_TOLERANCE
+        } else {
+            TANGENT_DRIVE_TOLERANCE
+        };
+        if libm::fabs(v.aim_error) > tolerance {
             return Transition::Enter(State::Align);
         }
         // Out of the cone the way toward the aim is not measured: pass = go = 0.

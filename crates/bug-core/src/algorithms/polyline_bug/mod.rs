@@ -204,6 +204,14 @@ pub const FRONT_RIGHT: usize = 4;
 /// re-aligning (floating-point drift along a straight line stays far below).
 pub(crate) const DRIVE_TOLERANCE: f64 = 1e-6;
 
+/// Heading error up to which TangentBug's motion to goal keeps driving
+/// toward a tangent point (1°). The point moves a little with every scan,
+/// so `DRIVE_TOLERANCE` re-aligned the car before every step: at step 0.02
+/// half of the default run's cycles were align-turns of a few microradians.
+/// Each step is still checked by the guard; the aim is taken exactly again
+/// at each align-turn.
+pub(crate) const TANGENT_DRIVE_TOLERANCE: f64 = PI / 180.0;
+
 /// Clearance the guard keeps between the body and any sensed point.
 pub(crate) const GUARD_MARGIN: f64 = 0.5;
 
