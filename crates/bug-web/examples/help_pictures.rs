@@ -60,7 +60,7 @@ fn finished(kind: AlgorithmKind) -> Result<BugApp, String> {
 /// The classic algorithms' pages and the run each shows: the default map
 /// at step 1, the run their "On the default map" paragraph quotes (at the
 /// patent's step 0.02 Bug0 and DistBug run on toward the step limit there,
-/// and TangentBug takes 350 119 cycles, BENCHMARKS.md).
+/// BENCHMARKS.md).
 const CLASSIC: &[(AlgorithmKind, &str)] = &[
     (AlgorithmKind::Bug0, "bug0-run.png"),
     (AlgorithmKind::Bug1, "bug1-run.png"),
