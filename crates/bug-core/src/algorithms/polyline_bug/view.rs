@@ -1,6 +1,7 @@
 //! What one cycle's perception says, computed once, and the guard that
 //! checks every planned pose against the remembered points.
 
+use alloc::vec::Vec;
 use core::cell::OnceCell;
 use core::f64::consts::PI;
 
@@ -255,16 +256,21 @@ impl PolylineBug {
     /// Whether the body at `pose`, grown by `GUARD_MARGIN`, keeps clear of
     /// every point the guard's memory holds.
     pub(super) fn clear_at(&self, pose: &Pose) -> bool {
+        let (hl, hw, reach) = self.guard_box();
+        let f = Frame::new(pose);
+        self.guarded
+            .near(pose.position(), reach)
+            .all(|q| outside_box(&f, q, hl, hw))
+    }
+
+    /// The guard's box: the body's half-length and half-width grown by
+    /// `GUARD_MARGIN`, and its half-diagonal.
+    fn guard_box(&self) -> (f64, f64, f64) {
         let (hl, hw) = (
             self.body.length / 2.0 + GUARD_MARGIN,
             self.body.width / 2.0 + GUARD_MARGIN,
         );
-        let reach = libm::sqrt(hl * hl + hw * hw);
-        let f = Frame::new(pose);
-        self.guarded.near(pose.position(), reach).all(|q| {
-            let l = f.local(q);
-            libm::fabs(l.x) >= hl || libm::fabs(l.y) >= hw
-        })
+        (hl, hw, libm::sqrt(hl * hl + hw * hw))
     }
 
     /// Whether the car could turn on the spot at `at`: no remembered point
@@ -276,11 +282,22 @@ impl PolylineBug {
 
     /// Whether the guard lets the car turn on the spot by `angle`, in
     /// steps of at most the turn per cycle.
+    ///
+    /// Every heading is [`PolylineBug::clear_at`]'s test, but the points
+    /// near the spot are looked up once: the centre does not move, and at
+    /// step 0.02 a quarter turn is 1 500 headings (the lookups were three
+    /// fifths of TangentBug's time on the default map).
     pub(super) fn can_rotate(&self, pose: &Pose, angle: f64) -> bool {
         let n = libm::ceil(libm::fabs(angle) / self.max_turn).max(0.0) as u32;
+        if n == 0 {
+            return true;
+        }
+        let (hl, hw, reach) = self.guard_box();
+        let near: Vec<Point> = self.guarded.near(pose.position(), reach).collect();
         (1..=n).all(|k| {
             let a = angle * f64::from(k) / f64::from(n);
-            self.clear_at(&Pose::new(pose.x, pose.y, pose.theta + a))
+            let f = Frame::new(&Pose::new(pose.x, pose.y, pose.theta + a));
+            near.iter().all(|&q| outside_box(&f, q, hl, hw))
         })
     }
 
@@ -293,4 +310,11 @@ impl PolylineBug {
         let next = Pose::new(pose.x + d * pose.forward().x, pose.y + d * pose.forward().y, pose.theta);
         self.clear_at(&next).then_some((Motion::Straight { distance: d }, mode))
     }
+}
+
+/// Whether `q` lies outside the box of half-length `hl` and half-width
+/// `hw` round the origin of frame `f` (on its edge counts as outside).
+fn outside_box(f: &Frame, q: Point, hl: f64, hw: f64) -> bool {
+    let l = f.local(q);
+    libm::fabs(l.x) >= hl || libm::fabs(l.y) >= hw
 }
