@@ -33,6 +33,7 @@ pub mod params_dialog;
 pub mod placement;
 pub mod reach_readout;
 pub mod run;
+pub mod share;
 pub mod sizing;
 pub mod sizing_window;
 pub mod status;
