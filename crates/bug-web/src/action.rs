@@ -123,6 +123,11 @@ pub enum Action {
     },
     /// Save or export something.
     Save(Export),
+    /// File → Copy link: the scenario as a link, on the clipboard and shown.
+    CopyShareLink,
+    /// Open the scenario a share link carries (an address, a fragment or
+    /// `s=<data>`); a link that does not decode changes nothing.
+    OpenShareLink(String),
     /// Print the view (natively: export the picture to print).
     Print,
     /// Zoom in one notch.

@@ -4,7 +4,7 @@
 //! Entry points: [`ApiState`] (`bugsim.state()`), [`BugApp::api_state`],
 //! [`BugApp::api_set_algorithm`]. `bugsim.scenario()` is
 //! `Document::to_json`, `bugsim.loadScenario(json)` is
-//! `Action::LoadScenario`, and `start()`, `stop()`, `reset()` are the Run
+//! `Action::LoadScenario`, `bugsim.shareLink()` is `BugApp::share_link`, and `start()`, `stop()`, `reset()` are the Run
 //! menu's actions, applied at once (`web.rs` wires them to JavaScript).
 
 use bug_core::geom::distance;

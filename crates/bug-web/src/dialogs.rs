@@ -1,6 +1,7 @@
-//! The two small dialogs: File → New map… and the label of a new mark.
+//! The small dialogs: File → New map…, the label of a new mark and the
+//! link File → Copy link made.
 //!
-//! Entry points: [`NewMapDialog`], [`MarkDialog`]. Each owns its state and
+//! Entry points: [`NewMapDialog`], [`MarkDialog`], [`ShareDialog`]. Each owns its state and
 //! its `show(&mut self, ctx, …)` hands back what the user asked for, which
 //! the app turns into an action (egui_demo_lib's per-window `ui(&mut self)`).
 
@@ -165,5 +166,67 @@ impl MarkDialog {
                 });
             });
         mark
+    }
+}
+
+/// File → Copy link: shows the link just copied, so the user sees what is
+/// on the clipboard (and can copy it by hand where the clipboard is denied).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ShareDialog {
+    link: Option<String>,
+}
+
+impl ShareDialog {
+    /// Shows `link`.
+    pub fn open(&mut self, link: String) {
+        self.link = Some(link);
+    }
+
+    /// Closes it.
+    pub fn close(&mut self) {
+        self.link = None;
+    }
+
+    /// The link shown, while open.
+    pub fn link(&self) -> Option<&str> {
+        self.link.as_deref()
+    }
+
+    /// Shows the window when open: the link's length, the link itself
+    /// (selectable, not editable), Copy again and Close.
+    pub fn show(&mut self, ctx: &egui::Context) {
+        let Some(link) = &self.link else {
+            return;
+        };
+        let mut close = false;
+        egui::Window::new("Share link")
+            .collapsible(false)
+            .resizable(false)
+            .default_width(480.0)
+            .show(ctx, |ui| {
+                ui.label(format!(
+                    "Link copied to the clipboard ({} characters). Opening it shows this scenario.",
+                    link.chars().count()
+                ));
+                egui::ScrollArea::vertical().max_height(160.0).show(ui, |ui| {
+                    let mut text = link.as_str();
+                    ui.add(
+                        egui::TextEdit::multiline(&mut text)
+                            .desired_width(460.0)
+                            .font(egui::TextStyle::Monospace),
+                    );
+                });
+                ui.horizontal(|ui| {
+                    if ui.button("Copy again").clicked() {
+                        ui.ctx().copy_text(link.clone());
+                    }
+                    if ui.button("Close").clicked() {
+                        close = true;
+                    }
+                });
+            });
+        if close {
+            self.close();
+        }
     }
 }

@@ -143,6 +143,11 @@ pub struct Files {
     pub last_saved: Option<(String, Vec<u8>)>,
     #[cfg(not(target_arch = "wasm32"))]
     prompt: Option<crate::native::PathPrompt>,
+    /// Natively: the URL fragment the app would have in a browser, so the
+    /// fragment's handling (help pages, share links) runs and is tested
+    /// natively too.
+    #[cfg(not(target_arch = "wasm32"))]
+    hash: String,
 }
 
 impl Files {
@@ -248,7 +253,7 @@ impl Files {
         }
     }
 
-    /// The URL fragment without `#` (browser only).
+    /// The URL fragment without `#` (natively, the one last set).
     pub fn location_hash(&self) -> Option<String> {
         #[cfg(target_arch = "wasm32")]
         {
@@ -256,16 +261,42 @@ impl Files {
         }
         #[cfg(not(target_arch = "wasm32"))]
         {
-            None
+            Some(self.hash.clone())
         }
     }
 
-    /// Sets the URL fragment (browser only).
+    /// Sets the URL fragment (natively, the one `location_hash` reports;
+    /// tests hand the app a link's fragment with it, as a browser does
+    /// when a link is opened).
     pub fn set_location_hash(&mut self, hash: &str) {
         #[cfg(target_arch = "wasm32")]
         crate::web::set_location_hash(hash);
         #[cfg(not(target_arch = "wasm32"))]
-        let _ = hash;
+        {
+            self.hash = hash.trim_start_matches('#').to_string();
+        }
+    }
+
+    /// Removes the URL fragment without a new history entry (and without
+    /// leaving a bare `#` in the address bar).
+    pub fn clear_location_hash(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        crate::web::clear_location_hash();
+        #[cfg(not(target_arch = "wasm32"))]
+        self.hash.clear();
+    }
+
+    /// The page's address without its fragment (natively empty: a share
+    /// link is then its fragment alone, `#s=…`).
+    pub fn page_address(&self) -> String {
+        #[cfg(target_arch = "wasm32")]
+        {
+            crate::web::page_address().unwrap_or_default()
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            String::new()
+        }
     }
 
     /// Natively: fills the open path prompt's path (as typing would).

@@ -100,6 +100,7 @@ fn file_menu(ui: &mut egui::Ui, out: &mut Actions) {
         shortcut_button(ui, "Save scenario", &SAVE).clicked(),
         Action::Save(Export::Scenario),
     );
+    out.push_if(ui.button("Copy link").clicked(), Action::CopyShareLink);
     ui.separator();
     out.push_if(
         ui.button("Export picture (PNG)").clicked(),

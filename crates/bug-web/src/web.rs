@@ -4,8 +4,9 @@
 //!
 //! Entry points: [`start`] (run by wasm-bindgen when the module loads),
 //! [`pick_file`], [`download`], [`print`], [`location_hash`],
-//! [`set_location_hash`]. The API calls run synchronously on the app
-//! through `eframe::WebRunner::app_mut`, between frames.
+//! [`set_location_hash`], [`clear_location_hash`], [`page_address`]. The
+//! API calls run synchronously on the app through
+//! `eframe::WebRunner::app_mut`, between frames.
 //!
 //! `?backend=gl` in the page URL forces wgpu's WebGL2 backend (otherwise
 //! WebGPU is used where the browser has it, WebGL2 elsewhere).
@@ -132,6 +133,14 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     });
     set_fn(&api, "scenario", scenario.as_ref())?;
     scenario.forget();
+
+    let r = runner.clone();
+    let share_link = Closure::<dyn Fn() -> Result<JsValue, JsValue>>::new(move || {
+        let link = with_app(&r, |app| app.share_link())?;
+        link.map(|l| JsValue::from_str(&l)).map_err(|e| js_error(&e))
+    });
+    set_fn(&api, "shareLink", share_link.as_ref())?;
+    share_link.forget();
 
     let r = runner.clone();
     let load = Closure::<dyn Fn(JsValue) -> Result<(), JsValue>>::new(move |json: JsValue| {
@@ -261,4 +270,24 @@ pub fn set_location_hash(hash: &str) {
     if let Some(w) = web_sys::window() {
         let _ = w.location().set_hash(hash);
     }
+}
+
+/// Removes the URL fragment in place (`history.replaceState`): no history
+/// entry, no `hashchange`, no bare `#` left behind.
+pub fn clear_location_hash() {
+    let Some(w) = web_sys::window() else {
+        return;
+    };
+    let Some(address) = page_address() else {
+        return;
+    };
+    if let Ok(history) = w.history() {
+        let _ = history.replace_state_with_url(&JsValue::NULL, "", Some(&address));
+    }
+}
+
+/// The page's address without its fragment.
+pub fn page_address() -> Option<String> {
+    let href = web_sys::window()?.location().href().ok()?;
+    Some(href.split_once('#').map_or(href.as_str(), |(a, _)| a).to_string())
 }

@@ -77,6 +77,8 @@ impl BugApp {
             Action::OpenFiles(files) => self.receive_all(files),
             Action::LoadScenario { name, json } => return self.open_scenario_text(&name, &json),
             Action::Save(what) => self.save(what),
+            Action::CopyShareLink => return self.copy_share_link(),
+            Action::OpenShareLink(link) => return self.open_share_link(&link),
             Action::Print => self.print(),
             Action::ZoomIn => self.settings.view.zoom_by(1.25),
             Action::ZoomOut => self.settings.view.zoom_by(0.8),

@@ -1,12 +1,14 @@
 //! The file actions of [`BugApp`]: opening maps and scenarios that were
-//! picked, dropped or handed over by the JavaScript API, and saving,
-//! exporting and printing.
+//! picked, dropped, handed over by the JavaScript API or carried by a
+//! share link, and saving, copying links, exporting and printing.
 
 use bug_core::prelude::*;
 
 use super::BugApp;
+use crate::action::{Action, Actions};
 use crate::document::Document;
 use crate::files::{FileKind, Incoming};
+use crate::share;
 
 impl BugApp {
     /// Opens a map file's bytes (by extension); on failure the message is
@@ -27,6 +29,65 @@ impl BugApp {
             .map_err(|e| self.fail(format!("{name}: invalid parameter: {e}")))?;
         self.replace_doc(doc);
         Ok(())
+    }
+
+    /// The scenario as a share link: the page's address and `#s=<data>`
+    /// (natively the fragment alone). `bugsim.shareLink()` returns it; the
+    /// error is one line (a scenario too large for a link).
+    pub fn share_link(&self) -> Result<String, String> {
+        let fragment = share::encode(&self.doc)
+            .map_err(|e| format!("No link for this scenario: {e}; save it as a file instead."))?;
+        Ok(format!("{}#{fragment}", self.files.page_address()))
+    }
+
+    /// File → Copy link: puts the link on the clipboard and shows it.
+    ///
+    /// The page's own fragment is left alone: the document already
+    /// survives a reload (it is persisted), and an `#s=` left in the
+    /// address bar would, on the next reload, put back the scenario as it
+    /// was when copied over every edit made since.
+    pub(super) fn copy_share_link(&mut self) -> Result<(), String> {
+        let link = self.share_link().map_err(|e| self.fail(e))?;
+        if let Some(ctx) = self.files.context() {
+            ctx.copy_text(link.clone());
+        }
+        self.share_dialog.open(link);
+        Ok(())
+    }
+
+    /// Opens the scenario a share link carries, exactly as opening its
+    /// file would (the map undoable). A link that does not decode, or
+    /// whose parameters are invalid, is reported in one line and nothing
+    /// changes. Once opened, an `#s=` fragment is removed from the address
+    /// bar, so a reload keeps later edits (see [`Self::copy_share_link`]).
+    pub(super) fn open_share_link(&mut self, link: &str) -> Result<(), String> {
+        let refuse = |why: String| format!("This link does not open: {why}; the scenario is unchanged.");
+        let doc = share::decode(link).map_err(|e| self.fail(refuse(e.to_string())))?;
+        doc.params
+            .validate()
+            .map_err(|e| self.fail(refuse(format!("invalid parameter: {e}"))))?;
+        self.replace_doc(doc);
+        if self.files.location_hash().is_some_and(|h| share::is_share_fragment(&h)) {
+            self.files.clear_location_hash();
+            self.seen_hash = Some(String::new());
+        }
+        self.notices.info("Opened the scenario of the link");
+        Ok(())
+    }
+
+    /// Opens a share link when the URL fragment becomes one (the page was
+    /// opened on a link, or a link was pasted into the address bar).
+    pub(super) fn follow_share_link(&mut self, actions: &mut Actions) {
+        let Some(hash) = self.files.location_hash() else {
+            return;
+        };
+        if self.seen_hash.as_deref() == Some(hash.as_str()) {
+            return;
+        }
+        if share::is_share_fragment(&hash) {
+            actions.push(Action::OpenShareLink(hash.clone()));
+        }
+        self.seen_hash = Some(hash);
     }
 
     /// Handles files picked or dropped together: a ROS `.yaml` is paired

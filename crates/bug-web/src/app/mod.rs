@@ -20,7 +20,7 @@ use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::action::{Action, Actions};
-use crate::dialogs::{MarkDialog, NewMapDialog};
+use crate::dialogs::{MarkDialog, NewMapDialog, ShareDialog};
 use crate::document::Document;
 use crate::files::Files;
 use crate::help::HelpBrowser;
@@ -94,6 +94,10 @@ pub struct BugApp {
     new_map: NewMapDialog,
     /// The label of a new mark.
     mark_dialog: MarkDialog,
+    /// File → Copy link's window.
+    share_dialog: ShareDialog,
+    /// The URL fragment last looked at for a share link.
+    seen_hash: Option<String>,
     /// Help browser.
     help: HelpBrowser,
     /// File picking, saving, printing for this platform.
@@ -125,6 +129,8 @@ impl Default for BugApp {
             sizing: SizingWindow::default(),
             new_map: NewMapDialog::default(),
             mark_dialog: MarkDialog::default(),
+            share_dialog: ShareDialog::default(),
+            seen_hash: None,
             help: HelpBrowser::default(),
             files: Files::default(),
             view_cache: ViewCache::default(),
@@ -237,6 +243,11 @@ impl BugApp {
         &mut self.mark_dialog
     }
 
+    /// File → Copy link's window.
+    pub fn share_dialog(&self) -> &ShareDialog {
+        &self.share_dialog
+    }
+
     /// The help browser.
     pub fn help(&self) -> &HelpBrowser {
         &self.help
@@ -295,6 +306,7 @@ impl BugApp {
         self.receive_screenshot(&ctx);
         crate::menu::shortcuts(self, &ctx, &mut actions);
         self.help.sync_with_location(&ctx, &mut self.files);
+        self.follow_share_link(&mut actions);
 
         egui::Panel::top("menu_bar").show(ui, |ui| crate::menu::menu_bar(self, ui, &mut actions));
         egui::Panel::top("tool_bar").show(ui, |ui| crate::toolbar::tool_bar(self, ui, &mut actions));
@@ -378,6 +390,7 @@ impl BugApp {
         if let Some(mark) = self.mark_dialog.show(ctx, self.doc.marks.len()) {
             actions.push(Action::AddMark(mark));
         }
+        self.share_dialog.show(ctx);
         self.help.show(ctx);
         self.files.show_dialogs(ctx, &mut self.notices);
     }

@@ -12,3 +12,4 @@ mod editing;
 mod help_pages;
 mod menus;
 mod reach;
+mod share;
