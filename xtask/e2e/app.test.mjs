@@ -2,7 +2,8 @@
 // backend (BUGSIM_BACKEND = webgl2 | webgpu) in headless Chromium. The tests
 // share one page, in order, like one person's session: load, run the default
 // scenarios, draw a map with the mouse and run it, import a map, import a
-// corrupt file, reload, read the help. Screenshots and measurements go to
+// corrupt file, reload, read the help, open a damaged and a good share link
+// (in a second browser, the link's recipient). Screenshots and measurements go to
 // target/e2e/<backend>-*.
 
 import assert from 'node:assert/strict';
@@ -99,6 +100,9 @@ async function runAndWatch(page, shot) {
 describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)`, () => {
   let session;
   let page;
+  // A second browser, on a fresh profile: the one a shared link is sent to.
+  let recipient;
+  let defaultScenario;
   const measurements = { backend: config.backend, runs: {} };
 
   before(async () => {
@@ -108,6 +112,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
 
   after(async () => {
     writeJson(`${config.backend}-measurements.json`, measurements);
+    await recipient?.close();
     await session?.close();
   });
 
@@ -117,6 +122,7 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     measurements.first_frame_ms = Math.round(await waitForApp(page));
     measurements.first_frame_wall_ms = Date.now() - started;
     await frames(page, 10);
+    defaultScenario = await page.evaluate(() => window.bugsim.scenario());
     const png = await screenshot(page, '01-loaded');
     assert.equal(await canvasBackend(page), config.backend, 'the canvas runs on the backend under test');
     assert.ok(distinctColours(decodePng(png)) > 20, 'the canvas is not blank');
@@ -263,6 +269,38 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     assert.match(hash, /^#help\/[a-z0-9-]+/, `a help page address, got ${hash}`);
     assert.notEqual(hash, contents, 'the link led to another page');
     await screenshot(page, '08-help-linked');
+  });
+
+  test('a damaged #s= link shows a one-line error and keeps the default map', fullOnly, async () => {
+    recipient = await launch();
+    await recipient.page.goto(appUrl('#s=garbage'));
+    await waitForApp(recipient.page);
+    const s = await waitForState(recipient.page, (st) => st.error !== null, 'the damaged link\'s message', 15_000);
+    assert.match(s.error, /^This link does not open: the link is damaged[^\n]*the scenario is unchanged\.$/);
+    await frames(recipient.page, 5);
+    await screenshot(recipient.page, '09-share-damaged');
+    const kept = await recipient.page.evaluate(() => window.bugsim.scenario());
+    assert.equal(kept, defaultScenario, 'the default scenario stays open');
+  });
+
+  test('the link of bugsim.shareLink() opens the same scenario in a new page', fullOnly, async () => {
+    const link = await page.evaluate(() => window.bugsim.shareLink());
+    const expected = await page.evaluate(() => window.bugsim.scenario());
+    assert.match(link, /^http[^#]*#s=[A-Za-z0-9_-]+$/, 'an address and #s=<base64url>');
+    measurements.share_link_chars = link.length;
+    recipient ??= await launch();
+    // Same profile as the damaged link's page: its stored document is the
+    // default scenario, so only the link can bring the shared one.
+    const opened = await recipient.context.newPage();
+    await opened.goto(link);
+    await waitForApp(opened);
+    await waitForState(opened, (st) => st.map.width === 400, 'the shared 400 × 240 map', 15_000);
+    await frames(opened, 5);
+    assert.equal(await opened.evaluate(() => window.bugsim.scenario()), expected, 'the scenario is the one shared');
+    assert.equal((await state(opened)).error, null);
+    assert.equal(new URL(opened.url()).hash, '', 'once opened, the fragment is removed (a reload keeps later edits)');
+    await screenshot(opened, '10-share-opened');
+    await opened.close();
   });
 
   test('measure the module size (raw, gzip -9, brotli 9)', () => {
