@@ -284,8 +284,14 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
   });
 
   test('the link of bugsim.shareLink() opens the same scenario in a new page', fullOnly, async () => {
+    // Whatever the earlier tests left open, make it differ from the default.
+    const shared = await scenario(page);
+    shared.params.sensor_range = 130;
+    shared.marks = [{ x: 300, y: 100, label: 'shared' }];
+    await page.evaluate((json) => window.bugsim.loadScenario(json), JSON.stringify(shared));
     const link = await page.evaluate(() => window.bugsim.shareLink());
     const expected = await page.evaluate(() => window.bugsim.scenario());
+    assert.notEqual(expected, defaultScenario);
     assert.match(link, /^http[^#]*#s=[A-Za-z0-9_-]+$/, 'an address and #s=<base64url>');
     measurements.share_link_chars = link.length;
     recipient ??= await launch();
@@ -294,9 +300,12 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
     const opened = await recipient.context.newPage();
     await opened.goto(link);
     await waitForApp(opened);
-    await waitForState(opened, (st) => st.map.width === 400, 'the shared 400 × 240 map', 15_000);
-    await frames(opened, 5);
-    assert.equal(await opened.evaluate(() => window.bugsim.scenario()), expected, 'the scenario is the one shared');
+    let got;
+    for (const deadline = Date.now() + 15_000; Date.now() < deadline; await frames(opened, 5)) {
+      got = await opened.evaluate(() => window.bugsim.scenario());
+      if (got === expected) break;
+    }
+    assert.equal(got, expected, 'the scenario is the one shared');
     assert.equal((await state(opened)).error, null);
     assert.equal(new URL(opened.url()).hash, '', 'once opened, the fragment is removed (a reload keeps later edits)');
     await screenshot(opened, '10-share-opened');
