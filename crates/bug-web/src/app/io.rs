@@ -24,9 +24,15 @@ impl BugApp {
     /// nothing changes.
     pub(super) fn open_scenario_text(&mut self, name: &str, text: &str) -> Result<(), String> {
         let doc = Document::from_json(text).map_err(|e| self.fail(format!("{name}: {e}")))?;
+        self.adopt(doc, |why| format!("{name}: {why}"))
+    }
+
+    /// Puts `doc` in place of the document once its parameters validate;
+    /// else nothing changes and the notice reads `refuse(why)`.
+    fn adopt(&mut self, doc: Document, refuse: impl Fn(String) -> String) -> Result<(), String> {
         doc.params
             .validate()
-            .map_err(|e| self.fail(format!("{name}: invalid parameter: {e}")))?;
+            .map_err(|e| self.fail(refuse(format!("invalid parameter: {e}"))))?;
         self.replace_doc(doc);
         Ok(())
     }
@@ -63,10 +69,7 @@ impl BugApp {
     pub(super) fn open_share_link(&mut self, link: &str) -> Result<(), String> {
         let refuse = |why: String| format!("This link does not open: {why}; the scenario is unchanged.");
         let doc = share::decode(link).map_err(|e| self.fail(refuse(e.to_string())))?;
-        doc.params
-            .validate()
-            .map_err(|e| self.fail(refuse(format!("invalid parameter: {e}"))))?;
-        self.replace_doc(doc);
+        self.adopt(doc, refuse)?;
         if self.files.location_hash().is_some_and(|h| share::is_share_fragment(&h)) {
             self.files.clear_location_hash();
             self.seen_hash = Some(String::new());

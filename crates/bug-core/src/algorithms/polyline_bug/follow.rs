@@ -247,19 +247,16 @@ impl PolylineBug {
         if self.retraced_to_turnable && self.turnable_at(v.pose.position()) {
             return Transition::Enter(State::AvoidTurn { turned: -RETRACE_TURN });
         }
-        let (undo, turnable) = match self.retrace.pop() {
-            Some((motion, turnable)) => (Some(motion), turnable),
-            None => (None, false),
-        };
-        let back = match undo {
-            Some(Motion::Straight { distance }) => self.straight(&v.pose, -distance, Mode::Straight),
-            Some(Motion::Turn { angle }) => self.turn(&v.pose, -angle, Mode::AvoidTurn),
+        let undone = self.retrace.pop();
+        let back = match undone {
+            Some((Motion::Straight { distance }, _)) => self.straight(&v.pose, -distance, Mode::Straight),
+            Some((Motion::Turn { angle }, _)) => self.turn(&v.pose, -angle, Mode::AvoidTurn),
             _ => None,
         };
         match back {
             Some(act) => {
                 self.retracing = true;
-                self.retraced_to_turnable = turnable;
+                self.retraced_to_turnable = undone.is_some_and(|(_, turnable)| turnable);
                 Transition::Act(act, State::Retrace)
             }
             None => Transition::Enter(State::Finished(Outcome::Stuck)),
