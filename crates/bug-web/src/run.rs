@@ -85,15 +85,81 @@ pub enum RunState {
     Finished(Outcome),
 }
 
+/// How long each frame steps for: measures what the rest of a frame costs
+/// and gives stepping its budget ([`step_budget`]). The single run and a
+/// comparison each have one.
+#[derive(Debug, Default)]
+pub struct Pacer {
+    /// When the last frame's stepping ended, while running.
+    stepped_until: Option<Instant>,
+    /// Smoothed time of a frame without its stepping (painting and the rest).
+    overhead: Option<Duration>,
+}
+
+impl Pacer {
+    /// Runs `cycle` for one frame at `speed` — up to `steps_per_frame`
+    /// times, or for the frame's budget at maximum speed — until it returns
+    /// `true` (the run ended); returns how often it ran and whether it
+    /// ended. A pacer not called in a frame (paused) forgets its last frame.
+    pub fn frame(&mut self, speed: Speed, mut cycle: impl FnMut() -> bool) -> (u64, bool) {
+        let started = Instant::now();
+        if let Some(last) = self.stepped_until {
+            let sample = started.duration_since(last);
+            if sample <= MAX_OVERHEAD_SAMPLE {
+                self.overhead = Some(match self.overhead {
+                    // Smoothed over a few frames: one slow frame does not swing the budget.
+                    Some(old) => (old * 3 + sample) / 4,
+                    None => sample,
+                });
+            }
+        }
+        let budget = self.budget();
+        let limit = if speed.max {
+            u64::MAX
+        } else {
+            u64::from(speed.steps_per_frame.max(1))
+        };
+        let mut done = 0u64;
+        let mut ended = false;
+        while done < limit {
+            done += 1;
+            if cycle() {
+                ended = true;
+                break;
+            }
+            // Check the clock every 16 cycles: cheap, and fine-grained enough.
+            if done.is_multiple_of(16) && started.elapsed() >= budget {
+                break;
+            }
+        }
+        self.stepped_until = (!ended).then(Instant::now);
+        (done, ended)
+    }
+
+    /// A frame without stepping (paused): the next frame's gap is not
+    /// painting and is not measured.
+    pub fn pause(&mut self) {
+        self.stepped_until = None;
+    }
+
+    /// The stepping budget the next frame at maximum speed would use.
+    pub fn budget(&self) -> Duration {
+        self.overhead.map_or(FIRST_BUDGET, step_budget)
+    }
+
+    /// The smoothed time of a frame besides stepping, once two frames ran.
+    pub fn overhead(&self) -> Option<Duration> {
+        self.overhead
+    }
+}
+
 /// The current run, if any.
 #[derive(Debug, Default)]
 pub struct Runner {
     sim: Option<Simulation>,
     running: bool,
-    /// When the last frame's stepping ended, while running.
-    stepped_until: Option<Instant>,
-    /// Smoothed time of a frame without its stepping (painting and the rest).
-    overhead: Option<Duration>,
+    /// The frame budget.
+    pacer: Pacer,
 }
 
 impl Runner {
@@ -139,55 +205,29 @@ impl Runner {
     /// Advances a running simulation for one frame; returns the steps run.
     pub fn advance(&mut self, speed: Speed) -> u64 {
         if !self.running {
-            self.stepped_until = None;
+            self.pacer.pause();
             return 0;
         }
         let Some(sim) = self.sim.as_mut() else {
             self.running = false;
             return 0;
         };
-        let started = Instant::now();
-        if let Some(last) = self.stepped_until {
-            let sample = started.duration_since(last);
-            if sample <= MAX_OVERHEAD_SAMPLE {
-                self.overhead = Some(match self.overhead {
-                    // Smoothed over a few frames: one slow frame does not swing the budget.
-                    Some(old) => (old * 3 + sample) / 4,
-                    None => sample,
-                });
-            }
+        let (done, ended) = self.pacer.frame(speed, || sim.step().is_some());
+        if ended {
+            self.running = false;
         }
-        let budget = self.overhead.map_or(FIRST_BUDGET, step_budget);
-        let limit = if speed.max {
-            u64::MAX
-        } else {
-            u64::from(speed.steps_per_frame.max(1))
-        };
-        let mut done = 0u64;
-        while done < limit {
-            done += 1;
-            if sim.step().is_some() {
-                self.running = false;
-                break;
-            }
-            // Check the clock every 16 steps: cheap, and fine-grained enough.
-            if done.is_multiple_of(16) && started.elapsed() >= budget {
-                break;
-            }
-        }
-        self.stepped_until = self.running.then(Instant::now);
         done
     }
 
     /// The stepping budget the next frame at maximum speed would use.
     pub fn budget(&self) -> Duration {
-        self.overhead.map_or(FIRST_BUDGET, step_budget)
+        self.pacer.budget()
     }
 
     /// The smoothed time of a frame besides stepping (building, painting and
     /// presenting the window), once a run has drawn two frames.
     pub fn frame_overhead(&self) -> Option<Duration> {
-        self.overhead
+        self.pacer.overhead()
     }
 
     /// Runs to the end without a time budget (tests and automation).

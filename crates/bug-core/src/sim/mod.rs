@@ -291,6 +291,22 @@ impl Simulation {
         self.path_length
     }
 
+    /// The reference point's trail so far, from S (what [`Self::frame`]
+    /// copies, without the copy).
+    pub fn trail(&self) -> &[Point] {
+        &self.trail
+    }
+
+    /// Hit points H so far.
+    pub fn hits(&self) -> &[Point] {
+        &self.hits
+    }
+
+    /// Leave points L so far.
+    pub fn leaves(&self) -> &[Point] {
+        &self.leaves
+    }
+
     /// Mode of the last cycle.
     pub fn mode(&self) -> Mode {
         self.mode
