@@ -1,7 +1,7 @@
 // Browser end-to-end tests of bugsim's GUI, run by `cargo xtask e2e` once per
 // backend (BUGSIM_BACKEND = webgl2 | webgpu) in headless Chromium. The tests
 // share one page, in order, like one person's session: load, run the default
-// scenarios, draw a map with the mouse and run it, import a map, import a
+// scenarios, compare two of them, draw a map with the mouse and run it, import a map, import a
 // corrupt file, reload, read the help, open a damaged and a good share link
 // (in a second browser, the link's recipient). Screenshots and measurements go to
 // target/e2e/<backend>-*.
@@ -155,6 +155,28 @@ describe(`bugsim in headless Chromium (${config.backend}, ${config.suite} suite)
       assert.equal(s.path_length, reference.path_length, 'path length in the browser = bugsim run');
     });
   }
+
+  test("Run → Compare of the patent's two algorithms: both reach the goal, each row equal to bugsim run's", fullOnly, async () => {
+    const algos = ['polyline-bug', 'arc-bug'].filter((a) => config.algos.includes(a));
+    if (algos.length < 2) return;
+    const started = Date.now();
+    await page.evaluate((runs) => window.bugsim.compare(runs), algos);
+    const s = await waitForState(page, (st) => st.compare?.state === 'finished', 'the comparison to finish', config.runTimeoutMs);
+    measurements.compare_ms = Date.now() - started;
+    await frames(page, 3);
+    await screenshot(page, '03-compare');
+    assert.deepEqual(s.compare.rows.map((r) => r.algorithm), algos);
+    for (const row of s.compare.rows) {
+      const reference = JSON.parse(readFileSync(join(config.out, `cli-${row.algorithm}.json`), 'utf8'));
+      assert.equal(row.outcome, reference.outcome, `${row.algorithm}: outcome = bugsim run`);
+      assert.equal(row.steps, reference.steps, `${row.algorithm}: steps = bugsim run`);
+      assert.equal(row.path_length, reference.path_length, `${row.algorithm}: path length = bugsim run`);
+      assert.equal(row.hits, reference.hits.length, `${row.algorithm}: hit points = bugsim run`);
+      assert.ok(row.ratio >= 1, `${row.algorithm}: path / shortest ${row.ratio} is at least 1`);
+    }
+    await page.evaluate(() => window.bugsim.closeCompare());
+    assert.equal((await state(page)).compare, null, 'Close ends the comparison');
+  });
 
   test('draw an obstacle and place start and goal with the mouse; each algorithm runs to the goal', fullOnly, async () => {
     await clearMap(page);

@@ -5,7 +5,7 @@
 //!
 //! `cargo run -p bug-web --example help_pictures` after a change to what
 //! those views show. `... --example help_pictures -- classic` makes only the
-//! classic algorithms' pictures.
+//! classic algorithms' pictures, `-- compare` only Run → Compare's.
 
 use bug_core::prelude::*;
 use bug_web::sizing::SizingKind;
@@ -125,7 +125,28 @@ fn save_map_view(h: &mut Harness, name: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Run → Compare of four algorithms on the default scenario (the patent's
+/// step), run to the end: the window with the results table.
+fn compare_picture() -> Result<(), String> {
+    let entries = [
+        AlgorithmKind::PolylineBug,
+        AlgorithmKind::ArcBug,
+        AlgorithmKind::Bug2,
+        AlgorithmKind::TangentBug,
+    ]
+    .into_iter()
+    .map(bug_web::compare::CompareEntry::on_document)
+    .collect();
+    let app = after(vec![Action::StartCompare(entries), Action::RunToEnd])?;
+    save(&mut rendering_harness(app), "compare.png")
+}
+
 fn main() -> Result<(), String> {
+    let only = std::env::args().nth(1);
+    if only.as_deref() == Some("compare") {
+        return compare_picture();
+    }
+    compare_picture()?;
     for &(kind, name) in CLASSIC {
         save_map_view(&mut classic_harness(classic_run(kind)?), name)?;
     }

@@ -11,6 +11,7 @@
 
 use bug_core::prelude::*;
 
+use crate::compare::CompareEntry;
 use crate::document::{Mark, StartPose};
 use crate::files::{FileKind, Incoming};
 use crate::run::Speed;
@@ -162,6 +163,15 @@ pub enum Action {
     OpenHelp(String),
     /// Close the help.
     CloseHelp,
+    /// Open Run → Compare… (on the open comparison's runs, if any).
+    OpenCompare,
+    /// Compare these runs: the single run is reset and the comparison
+    /// starts; Start, Stop, Step and Reset then drive it until it closes.
+    StartCompare(Vec<CompareEntry>),
+    /// Put the comparison's results table on the clipboard as CSV.
+    CopyCompareCsv,
+    /// Close the comparison; the single run is back.
+    CloseCompare,
 }
 
 /// The actions asked for during one frame, in the order they were asked.

@@ -12,6 +12,7 @@ use serde::Serialize;
 
 use crate::action::Action;
 use crate::app::BugApp;
+use crate::compare::{CompareEntry, CompareRow, ParamSource};
 
 /// Map size in cells.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -57,6 +58,35 @@ pub struct ApiState {
     pub frame_overhead_ms: Option<f64>,
     /// Milliseconds the next frame at max speed steps for.
     pub step_budget_ms: f64,
+    /// The open comparison (Run → Compare…), `null` when none is open.
+    pub compare: Option<CompareState>,
+}
+
+/// `bugsim.state().compare`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompareState {
+    /// `ready` (not started or reset), `running`, `paused` or `finished`.
+    pub state: String,
+    /// The results table, one row per run.
+    pub rows: Vec<CompareRow>,
+}
+
+/// One run `bugsim.compare([...])` asks for: an algorithm's CLI name, or
+/// `{algorithm, params?, name?}` where `params` holds parameter values
+/// (scenario-file names) over the document's and `name` labels the set.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(untagged)]
+enum CompareSpec {
+    /// Just the algorithm, on the document's parameters.
+    Name(String),
+    /// An algorithm and parameter values.
+    Run {
+        algorithm: String,
+        #[serde(default)]
+        params: Option<serde_json::Map<String, serde_json::Value>>,
+        #[serde(default)]
+        name: Option<String>,
+    },
 }
 
 impl BugApp {
@@ -105,7 +135,63 @@ impl BugApp {
             error: self.notices().last_error().map(str::to_string),
             frame_overhead_ms: self.runner().frame_overhead().map(|d| d.as_secs_f64() * 1e3),
             step_budget_ms: self.runner().budget().as_secs_f64() * 1e3,
+            compare: self.comparison().map(|c| CompareState {
+                state: match (c.sims().next().is_some(), c.is_running(), c.finished()) {
+                    (false, _, _) => "ready",
+                    (_, _, true) => "finished",
+                    (_, true, _) => "running",
+                    _ => "paused",
+                }
+                .to_string(),
+                rows: c.rows(),
+            }),
         }
+    }
+
+    /// `bugsim.compare(runs)`: opens and starts a comparison of `runs`, a
+    /// JSON array of [`CompareSpec`]s; the message says what is wrong.
+    pub fn api_compare(&mut self, runs: &str) -> Result<(), String> {
+        let entries = self
+            .compare_entries(runs)
+            .map_err(|e| self.fail(format!("Cannot compare: {e}")))?;
+        self.apply(Action::StartCompare(entries))
+    }
+
+    fn compare_entries(&self, runs: &str) -> Result<Vec<CompareEntry>, String> {
+        let specs: Vec<CompareSpec> = serde_json::from_str(runs)
+            .map_err(|e| format!("the runs are not a list of algorithm names or {{algorithm, params}} ({e})"))?;
+        specs
+            .into_iter()
+            .enumerate()
+            .map(|(i, spec)| {
+                let (algorithm, params, name) = match spec {
+                    CompareSpec::Name(a) => (a, None, None),
+                    CompareSpec::Run {
+                        algorithm,
+                        params,
+                        name,
+                    } => (algorithm, params, name),
+                };
+                let algorithm = algorithm
+                    .parse::<bug_core::params::AlgorithmKind>()
+                    .map_err(|e| e.to_string())?;
+                let params = match params {
+                    None => ParamSource::Document,
+                    Some(values) => {
+                        let mut merged = serde_json::to_value(&self.doc().params).map_err(|e| e.to_string())?;
+                        if let Some(obj) = merged.as_object_mut() {
+                            obj.extend(values);
+                        }
+                        let params = serde_json::from_value(merged).map_err(|e| format!("run {}: {e}", i + 1))?;
+                        ParamSource::Set {
+                            name: name.unwrap_or_else(|| format!("set {}", i + 1)),
+                            params,
+                        }
+                    }
+                };
+                Ok(CompareEntry { algorithm, params })
+            })
+            .collect()
     }
 
     /// `bugsim.state()` as JSON text.

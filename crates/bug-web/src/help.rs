@@ -65,6 +65,7 @@ pub const PAGES: &[Page] = &[
     page!("alg1", "Alg1", "user-manual"),
     page!("alg2", "Alg2", "user-manual"),
     page!("tangent-bug", "TangentBug", "user-manual"),
+    page!("compare", "Comparing runs", "user-manual"),
     page!("blocks", "The seven blocks", "user-manual"),
     page!(
         "gui-and-simulation",
@@ -91,6 +92,7 @@ pub const IMAGES: &[(&str, &[u8])] = &[
     ("img/arc-run.png", include_bytes!("../help/img/arc-run.png")),
     ("img/parameters.png", include_bytes!("../help/img/parameters.png")),
     ("img/sizing.png", include_bytes!("../help/img/sizing.png")),
+    ("img/compare.png", include_bytes!("../help/img/compare.png")),
     ("img/bug0-run.png", include_bytes!("../help/img/bug0-run.png")),
     ("img/bug1-run.png", include_bytes!("../help/img/bug1-run.png")),
     ("img/bug2-run.png", include_bytes!("../help/img/bug2-run.png")),

@@ -19,6 +19,8 @@ extern crate alloc;
 pub mod action;
 pub mod api;
 pub mod app;
+pub mod compare;
+pub mod compare_window;
 pub mod dialogs;
 pub mod document;
 pub mod files;

@@ -120,17 +120,11 @@ pub fn paint_symbol_lettered(painter: &Painter, symbol: Symbol, at: Pos2, size: 
             label("T", GOAL, r);
         }
         Symbol::Hit => {
-            let pts = vec![
-                at + vec2(0.0, -r * 1.2),
-                at + vec2(r * 1.1, r * 0.8),
-                at + vec2(-r * 1.1, r * 0.8),
-            ];
-            painter.add(egui::Shape::convex_polygon(pts, HIT, white));
+            hit_shape(painter, at, r, HIT);
             label("H", HIT, r);
         }
         Symbol::Leave => {
-            let rect = egui::Rect::from_center_size(at, Vec2::splat(r * 1.8));
-            painter.rect(rect, 0.0, LEAVE, white, egui::StrokeKind::Middle);
+            leave_shape(painter, at, r, LEAVE);
             label("L", LEAVE, r);
         }
         Symbol::Collision => {
@@ -147,5 +141,37 @@ pub fn paint_symbol_lettered(painter: &Painter, symbol: Symbol, at: Pos2, size: 
             ];
             painter.add(egui::Shape::convex_polygon(pts, MARK, white));
         }
+    }
+}
+
+/// The hit point's triangle, filled with `fill`.
+fn hit_shape(painter: &Painter, at: Pos2, r: f32, fill: Color32) {
+    let pts = vec![
+        at + vec2(0.0, -r * 1.2),
+        at + vec2(r * 1.1, r * 0.8),
+        at + vec2(-r * 1.1, r * 0.8),
+    ];
+    painter.add(egui::Shape::convex_polygon(pts, fill, Stroke::new(1.0, Color32::WHITE)));
+}
+
+/// The leave point's square, filled with `fill`.
+fn leave_shape(painter: &Painter, at: Pos2, r: f32, fill: Color32) {
+    let rect = egui::Rect::from_center_size(at, Vec2::splat(r * 1.8));
+    painter.rect(
+        rect,
+        0.0,
+        fill,
+        Stroke::new(1.0, Color32::WHITE),
+        egui::StrokeKind::Middle,
+    );
+}
+
+/// A hit (triangle) or leave (square) point of one run of a comparison, in
+/// that run's colour and without a letter; other symbols as usual.
+pub fn paint_run_symbol(painter: &Painter, symbol: Symbol, at: Pos2, size: f32, fill: Color32) {
+    match symbol {
+        Symbol::Hit => hit_shape(painter, at, size / 2.0, fill),
+        Symbol::Leave => leave_shape(painter, at, size / 2.0, fill),
+        other => paint_symbol_lettered(painter, other, at, size, false),
     }
 }

@@ -36,11 +36,7 @@ pub fn shortcuts(app: &BugApp, ctx: &egui::Context, out: &mut Actions) {
         return;
     }
     let pressed = |k: Key| ctx.input(|i| i.key_pressed(k) && i.modifiers.is_none());
-    let start_stop = if app.runner().is_running() {
-        Action::Stop
-    } else {
-        Action::Start
-    };
+    let start_stop = if app.is_stepping() { Action::Stop } else { Action::Start };
     out.push_if(pressed(Key::Space), start_stop);
     out.push_if(pressed(Key::Period), Action::Step);
     out.push_if(pressed(Key::R), Action::Reset);
@@ -128,6 +124,7 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
         }
     });
     out.push_if(ui.button("Parameters…").clicked(), Action::OpenParams);
+    out.push_if(ui.button("Compare…").clicked(), Action::OpenCompare);
     ui.menu_button("Size car and antennae with the mouse", |ui| {
         for kind in [SizingKind::Polyline, SizingKind::Arc] {
             let clicked = ui.button(format!("{}…", kind.label())).clicked();

@@ -11,6 +11,16 @@ use crate::run::RunState;
 pub fn status_bar(app: &BugApp, ui: &mut egui::Ui) {
     let s = app.api_state();
     ui.horizontal_wrapped(|ui| {
+        if let Some(c) = &s.compare {
+            ui.strong(format!("comparing {} runs: {}", c.rows.len(), c.state));
+            ui.separator();
+            ui.label(format!("step {}", c.rows.iter().map(|r| r.steps).max().unwrap_or(0)));
+            ui.separator();
+            ui.label(app.reach_text());
+            ui.separator();
+            ui.label(format!("map {} × {}", s.map.width, s.map.height));
+            return;
+        }
         let state = match app.runner().state() {
             RunState::Idle => "ready".to_string(),
             RunState::Running => "running".to_string(),

@@ -164,10 +164,19 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     set_fn(&api, "setAlgorithm", set_algorithm.as_ref())?;
     set_algorithm.forget();
 
+    let r = runner.clone();
+    let compare = Closure::<dyn Fn(JsValue) -> Result<(), JsValue>>::new(move |runs: JsValue| {
+        let text = js_sys::JSON::stringify(&runs)?.as_string().unwrap_or_default();
+        with_app(&r, |app| app.api_compare(&text))?.map_err(|e| js_error(&e))
+    });
+    set_fn(&api, "compare", compare.as_ref())?;
+    compare.forget();
+
     for (name, action) in [
         ("start", Action::Start),
         ("stop", Action::Stop),
         ("reset", Action::Reset),
+        ("closeCompare", Action::CloseCompare),
     ] {
         let r = runner.clone();
         let call = Closure::<dyn Fn() -> Result<(), JsValue>>::new(move || {

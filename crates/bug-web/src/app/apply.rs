@@ -5,6 +5,7 @@ use bug_core::prelude::*;
 
 use super::BugApp;
 use crate::action::{Action, Export, MapEdit};
+use crate::compare::{CompareEntry, Comparison};
 use crate::document::{Document, StartPose, blank_map};
 use crate::tools;
 
@@ -22,6 +23,25 @@ impl BugApp {
     /// the core's message, and that message is returned (the JavaScript
     /// API throws it); nothing else changes then.
     pub fn apply(&mut self, action: Action) -> Result<(), String> {
+        if let Some(c) = self.compare.as_mut() {
+            let done = match action {
+                Action::Start => Some(c.start(&self.doc)),
+                Action::Stop => {
+                    c.stop();
+                    Some(Ok(()))
+                }
+                Action::Step => Some(c.step_once(&self.doc)),
+                Action::Reset => {
+                    c.reset();
+                    Some(Ok(()))
+                }
+                Action::RunToEnd => Some(c.finish(&self.doc)),
+                _ => None,
+            };
+            if let Some(done) = done {
+                return done.map_err(|e| self.fail(e.to_string()));
+            }
+        }
         match action {
             Action::Start => return self.runner.start(&self.doc).map_err(|e| self.fail(e.to_string())),
             Action::Stop => self.runner.stop(),
@@ -96,6 +116,18 @@ impl BugApp {
             Action::SizingClick(p) => self.sizing.click(p),
             Action::OpenHelp(page) => self.help.open_page(&page),
             Action::CloseHelp => self.help.close(),
+            Action::OpenCompare => {
+                let current = self.compare.as_ref().map(Comparison::entries);
+                self.compare_dialog.open(self.doc.algorithm, current);
+            }
+            Action::StartCompare(entries) => return self.start_compare(entries),
+            Action::CopyCompareCsv => {
+                if let (Some(c), Some(ctx)) = (&self.compare, self.files.context()) {
+                    ctx.copy_text(c.csv());
+                    self.notices.info("The comparison's table is on the clipboard (CSV)");
+                }
+            }
+            Action::CloseCompare => self.compare = None,
         }
         Ok(())
     }
@@ -112,6 +144,21 @@ impl BugApp {
     fn touch(&mut self) {
         self.doc_version += 1;
         self.runner.reset();
+        if let Some(c) = self.compare.as_mut() {
+            c.reset();
+        }
+    }
+
+    /// Opens a comparison of `entries` and starts it (the single run is
+    /// reset); if it cannot start, nothing changes and the reason is shown.
+    fn start_compare(&mut self, entries: Vec<CompareEntry>) -> Result<(), String> {
+        let mut c = Comparison::new(entries).map_err(|e| self.fail(format!("Cannot compare: {e}")))?;
+        c.start(&self.doc)
+            .map_err(|e| self.fail(format!("Cannot compare: {e}")))?;
+        self.runner.reset();
+        self.compare = Some(c);
+        self.compare_dialog.close();
+        Ok(())
     }
 
     /// The one way the map changes: begins an undo step if `step` says so,

@@ -20,6 +20,8 @@ use bug_core::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::action::{Action, Actions};
+use crate::compare::Comparison;
+use crate::compare_window::CompareDialog;
 use crate::dialogs::{MarkDialog, NewMapDialog, ShareDialog};
 use crate::document::Document;
 use crate::files::Files;
@@ -82,6 +84,11 @@ pub struct BugApp {
     saved_version: u64,
     /// The current run.
     runner: Runner,
+    /// Run → Compare's runs, while the comparison is open (it then takes
+    /// Start, Stop, Step and Reset, and the display shows its runs).
+    compare: Option<Comparison>,
+    /// Run → Compare….
+    compare_dialog: CompareDialog,
     /// Undo/redo of map edits.
     history: History,
     /// Error banner and toasts.
@@ -123,6 +130,8 @@ impl Default for BugApp {
             doc_version: 1,
             saved_version: 1,
             runner: Runner::default(),
+            compare: None,
+            compare_dialog: CompareDialog::default(),
             history: History::default(),
             notices: Notices::default(),
             params_dialog: ParamsDialog::default(),
@@ -196,6 +205,30 @@ impl BugApp {
     /// The current run.
     pub fn runner(&self) -> &Runner {
         &self.runner
+    }
+
+    /// The open comparison, if any.
+    pub fn comparison(&self) -> Option<&Comparison> {
+        self.compare.as_ref()
+    }
+
+    /// Run → Compare….
+    pub fn compare_dialog(&self) -> &CompareDialog {
+        &self.compare_dialog
+    }
+
+    /// Run → Compare…, to choose runs as clicking would.
+    pub fn compare_dialog_mut(&mut self) -> &mut CompareDialog {
+        &mut self.compare_dialog
+    }
+
+    /// Whether the comparison, if one is open, or else the single run is
+    /// stepping (what Space toggles).
+    pub fn is_stepping(&self) -> bool {
+        match &self.compare {
+            Some(c) => c.is_running(),
+            None => self.runner.is_running(),
+        }
     }
 
     /// Undo/redo of map edits.
@@ -311,6 +344,12 @@ impl BugApp {
         egui::Panel::top("menu_bar").show(ui, |ui| crate::menu::menu_bar(self, ui, &mut actions));
         egui::Panel::top("tool_bar").show(ui, |ui| crate::toolbar::tool_bar(self, ui, &mut actions));
         egui::Panel::bottom("status_bar").show(ui, |ui| crate::status::status_bar(self, ui));
+        if let Some(c) = &self.compare {
+            egui::Panel::right("compare")
+                .resizable(true)
+                .default_size(540.0)
+                .show(ui, |ui| crate::compare_window::compare_panel(c, ui, &mut actions));
+        }
         if self.settings.show_legend {
             egui::Panel::right("legend")
                 .resizable(false)
@@ -323,6 +362,7 @@ impl BugApp {
                 doc_version: self.doc_version,
                 settings: &self.settings,
                 sim: self.runner.sim(),
+                compare: self.compare.as_ref(),
                 sizing: &self.sizing,
             };
             crate::view::display(ui, &mut self.view_cache, &scene, &mut actions);
@@ -340,16 +380,20 @@ impl BugApp {
         self.show_dialogs(&ctx);
         let reach_due = self.reach.refresh(&self.doc, self.doc_version);
 
-        let steps = self.runner.advance(self.settings.speed);
-        if asked || reach_due || !self.queue.is_empty() || self.runner.is_running() || steps > 0 {
+        let steps = self.advance_run();
+        if asked || reach_due || !self.queue.is_empty() || self.is_stepping() || steps > 0 {
             ctx.request_repaint();
         }
     }
 
-    /// Runs what a frame runs of a running simulation, at the set speed;
-    /// returns the steps run (tests step a run frame by frame with it).
+    /// Runs what a frame runs of a running simulation (or comparison), at
+    /// the set speed; returns the steps (rounds) run (tests step a run
+    /// frame by frame with it).
     pub fn advance_run(&mut self) -> u64 {
-        self.runner.advance(self.settings.speed)
+        match self.compare.as_mut() {
+            Some(c) => c.advance(self.settings.speed),
+            None => self.runner.advance(self.settings.speed),
+        }
     }
 
     /// Messages float over the bottom of the display, so it never moves
@@ -389,6 +433,9 @@ impl BugApp {
         }
         if let Some(mark) = self.mark_dialog.show(ctx, self.doc.marks.len()) {
             actions.push(Action::AddMark(mark));
+        }
+        if let Some(entries) = self.compare_dialog.show(ctx, &self.doc.params) {
+            actions.push(Action::StartCompare(entries));
         }
         self.share_dialog.show(ctx);
         self.help.show(ctx);

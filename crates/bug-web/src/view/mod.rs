@@ -12,6 +12,7 @@
 //! mapping adds a rotation, which `emath::RectTransform` cannot express, so
 //! [`ViewTransform`] composes the fit, zoom, pan and rotation itself.
 
+mod compare;
 mod input;
 mod paint;
 
@@ -21,6 +22,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::action::{Action, Actions};
 use crate::app::Settings;
+use crate::compare::Comparison;
 use crate::document::Document;
 use crate::sizing_window::SizingWindow;
 
@@ -216,6 +218,8 @@ pub struct Scene<'a> {
     pub settings: &'a Settings,
     /// The run, once started.
     pub sim: Option<&'a Simulation>,
+    /// The open comparison, which the display shows instead of the run.
+    pub compare: Option<&'a Comparison>,
     /// The mouse sizing (its clicks come from the display).
     pub sizing: &'a SizingWindow,
 }

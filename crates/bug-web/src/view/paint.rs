@@ -21,9 +21,14 @@ pub(super) fn paint_scene(
 ) {
     let tex = map_texture(cache, scene, ctx);
     paint_map(&tex, &scene.doc.map, painter, t);
-    match &current_frame(cache, scene) {
-        Some(f) => paint_frame(scene, painter, t, f),
-        None => paint_start_goal(scene.doc, painter, t),
+    let comparing = scene.compare.filter(|c| c.sims().next().is_some());
+    if let Some(c) = comparing {
+        super::compare::paint_comparison(painter, t, c, scene.settings.view.show_trail);
+    } else {
+        match &current_frame(cache, scene) {
+            Some(f) => paint_frame(scene, painter, t, f),
+            None => paint_start_goal(scene.doc, painter, t),
+        }
     }
     if scene.settings.view.show_marks {
         for m in &scene.doc.marks {
@@ -108,6 +113,25 @@ fn paint_map(tex: &egui::TextureHandle, map: &OccupancyGrid, painter: &egui::Pai
     painter.add(Shape::closed_line(outline, Stroke::new(1.0, Color32::from_gray(40))));
 }
 
+/// Screen distance (points) below which a trail point is left out: a long
+/// run's trail is drawn with about one vertex per pixel it covers, not one
+/// per cycle.
+const TRAIL_SPACING: f32 = 0.75;
+
+/// `pts` on screen, leaving out points closer than [`TRAIL_SPACING`] to the
+/// last one kept (the last point is always kept).
+pub(super) fn decimated(t: &ViewTransform, pts: &[Point]) -> Vec<Pos2> {
+    let mut out: Vec<Pos2> = Vec::new();
+    for (i, p) in pts.iter().enumerate() {
+        let s = t.to_screen(*p);
+        let last = i + 1 == pts.len();
+        if last || out.last().is_none_or(|q| q.distance(s) >= TRAIL_SPACING) {
+            out.push(s);
+        }
+    }
+    out
+}
+
 fn screen(t: &ViewTransform, pts: &[Point]) -> Vec<Pos2> {
     pts.iter().map(|p| t.to_screen(*p)).collect()
 }
@@ -116,7 +140,7 @@ fn screen(t: &ViewTransform, pts: &[Point]) -> Vec<Pos2> {
 pub fn paint_frame(scene: &Scene<'_>, painter: &egui::Painter, t: &ViewTransform, f: &Frame) {
     let v = &scene.settings.view;
     if v.show_trail && f.trail.len() >= 2 {
-        painter.add(Shape::line(screen(t, &f.trail), Stroke::new(2.0, markers::TRAIL)));
+        painter.add(Shape::line(decimated(t, &f.trail), Stroke::new(2.0, markers::TRAIL)));
     }
     if v.show_rays {
         let from = t.to_screen(f.pose.position());

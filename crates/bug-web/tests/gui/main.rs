@@ -8,6 +8,7 @@ extern crate alloc;
 mod algorithms;
 mod api;
 mod common;
+mod compare;
 mod editing;
 mod help_pages;
 mod menus;
