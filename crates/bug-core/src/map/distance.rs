@@ -51,7 +51,7 @@ impl OccupancyGrid {
 
     /// Refreshes the distance field and the leaps after the cells changed.
     pub(super) fn recompute_distance(&mut self) {
-        self.distance = euclidean_distance_transform(self.width, self.height, &self.occupied);
+        self.distance = euclidean_distance_transform(self.width, self.height, &self.occupied).into();
         let square_clearance = square_clearances(self.width, self.height, &self.occupied);
         self.leap = square_clearance
             .iter()

@@ -4,8 +4,6 @@
 //! Entry points: [`OccupancyGrid::edit`] (a batch through a [`GridEdit`])
 //! and [`OccupancyGrid::set`] (one cell).
 
-use alloc::vec::Vec;
-
 use super::OccupancyGrid;
 
 impl OccupancyGrid {
@@ -19,7 +17,7 @@ impl OccupancyGrid {
         let mut edit = GridEdit {
             width: self.width,
             height: self.height,
-            cells: &mut self.occupied,
+            cells: alloc::sync::Arc::make_mut(&mut self.occupied),
             changed: false,
         };
         let out = f(&mut edit);
@@ -36,7 +34,7 @@ impl OccupancyGrid {
 pub struct GridEdit<'a> {
     width: u32,
     height: u32,
-    cells: &'a mut Vec<bool>,
+    cells: &'a mut [bool],
     changed: bool,
 }
 

@@ -22,6 +22,7 @@ pub use cells::MapCells;
 pub use edit::GridEdit;
 pub(crate) use frame::grid_frame_accessors;
 
+use alloc::sync::Arc;
 use alloc::vec;
 use alloc::vec::Vec;
 
@@ -95,19 +96,23 @@ pub enum MapError {
 /// assert!(map.is_occupied_at(Point::new(0.5, 2.5)));
 /// assert_eq!(map.free_share(), 11.0 / 18.0);
 /// ```
+///
+/// The cells and the fields derived from them are shared between clones
+/// (copied on the first edit of a clone), so a clone — a simulation's
+/// checkpoint, a comparison's run — costs no copy of the map.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OccupancyGrid {
     width: u32,
     height: u32,
     cell_size: f64,
     origin: Vector,
-    occupied: Vec<bool>,
+    occupied: Arc<[bool]>,
     /// Euclidean distance, in cells, from each cell centre to the nearest
     /// obstacle cell centre (the border ring included).
-    distance: Vec<f32>,
+    distance: Arc<[f32]>,
     /// The ray marcher's leap from each cell: its square clearance less a
     /// hundredth of a cell, or 0 where that is under half a cell.
-    leap: Vec<f32>,
+    leap: Arc<[f32]>,
 }
 
 impl OccupancyGrid {
@@ -150,9 +155,9 @@ impl OccupancyGrid {
             height,
             cell_size,
             origin,
-            occupied,
-            distance: Vec::new(),
-            leap: Vec::new(),
+            occupied: occupied.into(),
+            distance: Arc::from([]),
+            leap: Arc::from([]),
         };
         grid.recompute_distance();
         Ok(grid)

@@ -291,6 +291,23 @@ impl Simulation {
         self.path_length
     }
 
+    /// A copy to resume from later (a replay's checkpoint): stepping it
+    /// runs exactly the cycles this simulation runs from here, but its
+    /// trail holds only the last point and it records no trace, so what a
+    /// copy costs does not grow with the run (the map is shared, not
+    /// copied). Takes `&mut self` only to lend the trail and the trace out
+    /// while copying the rest; both are back when it returns.
+    pub fn resumable_copy(&mut self) -> Self {
+        let last = self.trail.last().copied();
+        let trail = core::mem::take(&mut self.trail);
+        let trace = self.trace.take();
+        let mut copy = self.clone();
+        self.trail = trail;
+        self.trace = trace;
+        copy.trail.extend(last);
+        copy
+    }
+
     /// The reference point's trail so far, from S (what [`Self::frame`]
     /// copies, without the copy).
     pub fn trail(&self) -> &[Point] {
@@ -345,5 +362,61 @@ impl Simulation {
     /// The pilot (latest readings and predictions).
     pub fn pilot(&self) -> &Pilot {
         &self.pilot
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Vector;
+    use crate::params::AlgorithmKind;
+
+    /// A box between S and T, so the run hits, follows and leaves.
+    fn boxed(algorithm: AlgorithmKind) -> Simulation {
+        let mut map = OccupancyGrid::new(300, 200, 1.0, Vector::zeros()).expect("map");
+        map.edit(|e| e.fill_rect(130, 80, 170, 120, true));
+        let params = Params {
+            step: 1.0,
+            ..Params::default()
+        };
+        let (start, goal) = (Pose::new(50.0, 100.0, 0.0), Point::new(250.0, 100.0));
+        let scenario = Scenario::new(map, start, goal, params, algorithm);
+        Simulation::new(scenario).expect("valid").with_trace()
+    }
+
+    #[test]
+    fn a_resumable_copy_runs_the_same_cycles_with_only_its_own_trail() {
+        for kind in [
+            AlgorithmKind::PolylineBug,
+            AlgorithmKind::ArcBug,
+            AlgorithmKind::TangentBug,
+        ] {
+            let mut sim = boxed(kind);
+            for _ in 0..60 {
+                sim.step();
+            }
+            let before = sim.trail().len();
+            let mut copy = sim.resumable_copy();
+            assert_eq!(sim.trail().len(), before, "{kind:?}: the original keeps its trail");
+            assert!(sim.trace().is_some(), "and its trace");
+            assert!(copy.trace().is_none());
+            assert_eq!(
+                copy.trail(),
+                &sim.trail()[before - 1..],
+                "{kind:?}: the copy keeps the last point"
+            );
+            let (a, b) = (sim.run(), copy.run());
+            assert_eq!(a.outcome, Outcome::Goal, "{kind:?}");
+            assert_eq!(
+                (a.steps, a.path_length, a.final_pose),
+                (b.steps, b.path_length, b.final_pose)
+            );
+            assert_eq!((a.hits, a.leaves, a.min_clearance), (b.hits, b.leaves, b.min_clearance));
+            assert_eq!(
+                copy.trail(),
+                &sim.trail()[before - 1..],
+                "{kind:?}: the same trail from there"
+            );
+        }
     }
 }
