@@ -172,6 +172,9 @@ pub enum Action {
     CopyCompareCsv,
     /// Close the comparison; the single run is back.
     CloseCompare,
+    /// Show this cycle of the run on the display (the timeline slider;
+    /// pauses the run), or the run as it is (`None`).
+    ReplayAt(Option<u64>),
 }
 
 /// The actions asked for during one frame, in the order they were asked.

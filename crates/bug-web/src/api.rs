@@ -60,6 +60,9 @@ pub struct ApiState {
     pub step_budget_ms: f64,
     /// The open comparison (Run → Compare…), `null` when none is open.
     pub compare: Option<CompareState>,
+    /// The cycle the timeline shows, while scrubbing; `null` for the run as
+    /// it is.
+    pub replay_step: Option<u64>,
 }
 
 /// `bugsim.state().compare`.
@@ -135,6 +138,7 @@ impl BugApp {
             error: self.notices().last_error().map(str::to_string),
             frame_overhead_ms: self.runner().frame_overhead().map(|d| d.as_secs_f64() * 1e3),
             step_budget_ms: self.runner().budget().as_secs_f64() * 1e3,
+            replay_step: self.runner().replay_step(),
             compare: self.comparison().map(|c| CompareState {
                 state: match (c.sims().next().is_some(), c.is_running(), c.finished()) {
                     (false, _, _) => "ready",

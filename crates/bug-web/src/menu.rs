@@ -38,6 +38,19 @@ pub fn shortcuts(app: &BugApp, ctx: &egui::Context, out: &mut Actions) {
     let pressed = |k: Key| ctx.input(|i| i.key_pressed(k) && i.modifiers.is_none());
     let start_stop = if app.is_stepping() { Action::Stop } else { Action::Start };
     out.push_if(pressed(Key::Space), start_stop);
+    if app.comparison().is_none()
+        && crate::timeline::shown(app.runner())
+        && let Some(last) = app.runner().sim().map(|s| s.steps())
+    {
+        // ← and → move the timeline one cycle.
+        let at = app.runner().replay_step().unwrap_or(last);
+        if pressed(Key::ArrowLeft) && at > 0 {
+            out.push(Action::ReplayAt(Some(at - 1)));
+        }
+        if pressed(Key::ArrowRight) && at < last {
+            out.push(Action::ReplayAt(Some(at + 1)));
+        }
+    }
     out.push_if(pressed(Key::Period), Action::Step);
     out.push_if(pressed(Key::R), Action::Reset);
     out.push_if(pressed(Key::Plus) || pressed(Key::Equals), Action::ZoomIn);
@@ -124,7 +137,6 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
         }
     });
     out.push_if(ui.button("Parameters…").clicked(), Action::OpenParams);
-    out.push_if(ui.button("Compare…").clicked(), Action::OpenCompare);
     ui.menu_button("Size car and antennae with the mouse", |ui| {
         for kind in [SizingKind::Polyline, SizingKind::Arc] {
             let clicked = ui.button(format!("{}…", kind.label())).clicked();
@@ -153,6 +165,8 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     out.push_if(key_button(ui, "Stop (pause)", "Space").clicked(), Action::Stop);
     out.push_if(key_button(ui, "Step one cycle", ".").clicked(), Action::Step);
     out.push_if(key_button(ui, "Reset to start", "R").clicked(), Action::Reset);
+    ui.separator();
+    out.push_if(ui.button("Compare…").clicked(), Action::OpenCompare);
 }
 
 fn view_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {

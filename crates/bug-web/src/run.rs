@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 use web_time::{Duration, Instant};
 
 use crate::document::Document;
+use crate::replay::Timeline;
 
 /// The frame period aimed at when stepping at maximum speed.
 pub const TARGET_FRAME: Duration = Duration::from_millis(66);
@@ -160,6 +161,10 @@ pub struct Runner {
     running: bool,
     /// The frame budget.
     pacer: Pacer,
+    /// Checkpoints of the run, for the timeline slider.
+    timeline: Timeline,
+    /// The cycle the timeline shows and its frame, while scrubbing.
+    replay: Option<Frame>,
 }
 
 impl Runner {
@@ -169,10 +174,20 @@ impl Runner {
         if self.sim.as_ref().is_some_and(|s| s.outcome().is_some()) {
             self.sim = None;
         }
-        if self.sim.is_none() {
-            self.sim = Some(Simulation::new(doc.scenario())?.with_trace());
-        }
+        self.build(doc)?;
+        self.replay = None;
         self.running = true;
+        Ok(())
+    }
+
+    /// Builds the run from `doc` if there is none, noting S on the timeline.
+    fn build(&mut self, doc: &Document) -> Result<(), ParamError> {
+        if self.sim.is_none() {
+            let mut sim = Simulation::new(doc.scenario())?.with_trace();
+            self.timeline = Timeline::default();
+            self.timeline.record(&mut sim);
+            self.sim = Some(sim);
+        }
         Ok(())
     }
 
@@ -186,12 +201,12 @@ impl Runner {
         if self.sim.as_ref().is_some_and(|s| s.outcome().is_some()) {
             return Ok(());
         }
-        if self.sim.is_none() {
-            self.sim = Some(Simulation::new(doc.scenario())?.with_trace());
-        }
+        self.build(doc)?;
         self.running = false;
+        self.replay = None;
         if let Some(sim) = self.sim.as_mut() {
             sim.step();
+            self.timeline.record(sim);
         }
         Ok(())
     }
@@ -200,6 +215,35 @@ impl Runner {
     pub fn reset(&mut self) {
         self.sim = None;
         self.running = false;
+        self.timeline = Timeline::default();
+        self.replay = None;
+    }
+
+    /// Shows cycle `step` of the run on the display (the timeline slider),
+    /// pausing it; `None`, or the run's last cycle, shows the run as it is.
+    pub fn replay_at(&mut self, step: Option<u64>) {
+        let Some(sim) = self.sim.as_ref() else {
+            return;
+        };
+        self.running = false;
+        self.replay = step
+            .filter(|&k| k < sim.steps())
+            .and_then(|k| self.timeline.frame_at(k, sim));
+    }
+
+    /// The frame the timeline shows, while scrubbing.
+    pub fn replay_frame(&self) -> Option<&Frame> {
+        self.replay.as_ref()
+    }
+
+    /// The cycle the timeline shows, while scrubbing (`None`: the run as it is).
+    pub fn replay_step(&self) -> Option<u64> {
+        self.replay.as_ref().map(|f| f.step)
+    }
+
+    /// The run's checkpoints.
+    pub fn timeline(&self) -> &Timeline {
+        &self.timeline
     }
 
     /// Advances a running simulation for one frame; returns the steps run.
@@ -212,7 +256,12 @@ impl Runner {
             self.running = false;
             return 0;
         };
-        let (done, ended) = self.pacer.frame(speed, || sim.step().is_some());
+        let timeline = &mut self.timeline;
+        let (done, ended) = self.pacer.frame(speed, || {
+            let ended = sim.step().is_some();
+            timeline.record(sim);
+            ended
+        });
         if ended {
             self.running = false;
         }
@@ -233,12 +282,17 @@ impl Runner {
     /// Runs to the end without a time budget (tests and automation).
     pub fn finish(&mut self, doc: &Document) -> Result<Report, ParamError> {
         self.start(doc)?;
-        let report = match self.sim.as_mut() {
-            Some(sim) => sim.run(),
-            None => Simulation::new(doc.scenario())?.run(),
-        };
         self.running = false;
-        Ok(report)
+        match self.sim.as_mut() {
+            Some(sim) => {
+                while sim.step().is_none() {
+                    self.timeline.record(sim);
+                }
+                self.timeline.record(sim);
+                Ok(sim.report())
+            }
+            None => Ok(Simulation::new(doc.scenario())?.run()),
+        }
     }
 
     /// The run state.

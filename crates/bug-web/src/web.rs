@@ -172,6 +172,15 @@ fn install_api(runner: &eframe::WebRunner) -> Result<(), JsValue> {
     set_fn(&api, "compare", compare.as_ref())?;
     compare.forget();
 
+    let r = runner.clone();
+    let replay = Closure::<dyn Fn(JsValue) -> Result<(), JsValue>>::new(move |step: JsValue| {
+        // A cycle number, or null/undefined for the run as it is.
+        let at = step.as_f64().filter(|v| v.is_finite() && *v >= 0.0).map(|v| v as u64);
+        with_app(&r, |app| app.apply(Action::ReplayAt(at)))?.map_err(|e| js_error(&e))
+    });
+    set_fn(&api, "replayAt", replay.as_ref())?;
+    replay.forget();
+
     for (name, action) in [
         ("start", Action::Start),
         ("stop", Action::Stop),

@@ -128,6 +128,7 @@ impl BugApp {
                 }
             }
             Action::CloseCompare => self.compare = None,
+            Action::ReplayAt(step) => self.runner.replay_at(step),
         }
         Ok(())
     }

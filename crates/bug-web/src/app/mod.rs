@@ -344,6 +344,9 @@ impl BugApp {
         egui::Panel::top("menu_bar").show(ui, |ui| crate::menu::menu_bar(self, ui, &mut actions));
         egui::Panel::top("tool_bar").show(ui, |ui| crate::toolbar::tool_bar(self, ui, &mut actions));
         egui::Panel::bottom("status_bar").show(ui, |ui| crate::status::status_bar(self, ui));
+        if self.compare.is_none() && crate::timeline::shown(&self.runner) {
+            egui::Panel::bottom("timeline").show(ui, |ui| crate::timeline::timeline(&self.runner, ui, &mut actions));
+        }
         if let Some(c) = &self.compare {
             egui::Panel::right("compare")
                 .resizable(true)
@@ -362,6 +365,7 @@ impl BugApp {
                 doc_version: self.doc_version,
                 settings: &self.settings,
                 sim: self.runner.sim(),
+                replay: self.runner.replay_frame(),
                 compare: self.compare.as_ref(),
                 sizing: &self.sizing,
             };

@@ -218,6 +218,8 @@ pub struct Scene<'a> {
     pub settings: &'a Settings,
     /// The run, once started.
     pub sim: Option<&'a Simulation>,
+    /// The cycle of the run the timeline shows instead, while scrubbing.
+    pub replay: Option<&'a Frame>,
     /// The open comparison, which the display shows instead of the run.
     pub compare: Option<&'a Comparison>,
     /// The mouse sizing (its clicks come from the display).

@@ -75,6 +75,9 @@ fn map_texture(cache: &mut ViewCache, scene: &Scene<'_>, ctx: &egui::Context) ->
 
 /// The frame to draw: the run's, or the car standing at the start.
 fn current_frame(cache: &mut ViewCache, scene: &Scene<'_>) -> Option<Frame> {
+    if let Some(f) = scene.replay {
+        return Some(f.clone());
+    }
     if let Some(sim) = scene.sim {
         return Some(sim.frame());
     }

@@ -13,4 +13,5 @@ mod editing;
 mod help_pages;
 mod menus;
 mod reach;
+mod replay;
 mod share;
