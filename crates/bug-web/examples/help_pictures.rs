@@ -5,7 +5,8 @@
 //!
 //! `cargo run -p bug-web --example help_pictures` after a change to what
 //! those views show. `... --example help_pictures -- classic` makes only the
-//! classic algorithms' pictures, `-- compare` only Run → Compare's.
+//! classic algorithms' pictures, `-- compare` only Run → Compare's,
+//! `-- replay` only the timeline's.
 
 use bug_core::prelude::*;
 use bug_web::sizing::SizingKind;
@@ -141,12 +142,22 @@ fn compare_picture() -> Result<(), String> {
     save(&mut rendering_harness(app), "compare.png")
 }
 
+/// The default polyline Bug run, finished, then scrubbed back on the
+/// timeline to a cycle where the car follows the first obstacle.
+fn replay_picture() -> Result<(), String> {
+    let app = after(vec![Action::RunToEnd, Action::ReplayAt(Some(4_000))])?;
+    save(&mut rendering_harness(app), "replay.png")
+}
+
 fn main() -> Result<(), String> {
     let only = std::env::args().nth(1);
-    if only.as_deref() == Some("compare") {
-        return compare_picture();
+    match only.as_deref() {
+        Some("compare") => return compare_picture(),
+        Some("replay") => return replay_picture(),
+        _ => {}
     }
     compare_picture()?;
+    replay_picture()?;
     for &(kind, name) in CLASSIC {
         save_map_view(&mut classic_harness(classic_run(kind)?), name)?;
     }

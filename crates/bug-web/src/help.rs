@@ -93,6 +93,7 @@ pub const IMAGES: &[(&str, &[u8])] = &[
     ("img/parameters.png", include_bytes!("../help/img/parameters.png")),
     ("img/sizing.png", include_bytes!("../help/img/sizing.png")),
     ("img/compare.png", include_bytes!("../help/img/compare.png")),
+    ("img/replay.png", include_bytes!("../help/img/replay.png")),
     ("img/bug0-run.png", include_bytes!("../help/img/bug0-run.png")),
     ("img/bug1-run.png", include_bytes!("../help/img/bug1-run.png")),
     ("img/bug2-run.png", include_bytes!("../help/img/bug2-run.png")),
