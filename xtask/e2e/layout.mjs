@@ -100,11 +100,17 @@ export async function clearMap(page) {
 /**
  * Run → Start. (The tool bar's Start button moves: the bar wraps, and its
  * slider depends on the tool, so the menu is the stable place to click.)
+ * A slow frame can swallow a click: if the run did not start, try again.
  */
 export async function pressStart(page) {
-  await neutral(page);
-  await click(page, MENU.run);
-  await click(page, RUN.start);
+  for (let attempt = 0; attempt < 3; attempt++) {
+    await neutral(page);
+    await click(page, MENU.run);
+    await click(page, RUN.start);
+    const s = await state(page);
+    if (s.running || s.steps > 0) return;
+  }
+  throw new Error('Run → Start run did not start the run in three tries');
 }
 
 /**
