@@ -26,9 +26,11 @@ pub struct Circuit {
     pub hit: Point,
     /// d(H, T).
     pub hit_distance: f64,
-    /// The side of the car the obstacle is kept on, fixed from H to L
-    /// unless the algorithm turns the following round: avoid-turns turn
-    /// away from it, approach-turns toward it.
+    /// The side of the car the obstacle is kept on: avoid-turns turn away
+    /// from it, approach-turns toward it. Polyline Bug fixes it from H to
+    /// L (\[0122\]) unless it turns the following round; arc Bug judges it
+    /// again at antenna touches unless `arc_side_fixed` is on (its module
+    /// documentation, "The obstacle side").
     pub obstacle: Side,
     /// Signed heading change since H (radians, counter-clockwise positive):
     /// the winding round the obstacle, one turn = 2π, as added by

@@ -98,14 +98,31 @@ pub struct Params {
     pub small_rect_width: f64,
     /// Arc Bug outer rectangular antenna width, Drecb.
     pub large_rect_width: f64,
-    /// Arc Bug rectangular antennae length, from the body centre.
+    /// Arc Bug rectangular antennae length, from the body centre (or, with
+    /// [`rect_antenna_from_front`](Params::rect_antenna_from_front), from
+    /// its front).
     pub rect_antenna_length: f64,
+    /// Whether `rect_antenna_length` is measured from the body's front, as
+    /// the patent's mouse sizing \[0106\] reads (L = |xDs − xv|, xv the
+    /// click on the body's front), rather than from the body centre (off:
+    /// bugsim's default, where Drecs reaches 50 past the front).
+    pub rect_antenna_from_front: bool,
     /// Straight-phase distance threshold of boundary following.
     pub straight_distance: f64,
     /// Approach-turn angle threshold, degrees.
     pub approach_angle_deg: f64,
     /// Leave-condition margin: a leave point must be this much closer to T.
     pub leave_margin: f64,
+    /// Whether arc Bug may back up in a multi-point turn (on: bugsim's
+    /// default). The patent's arc Bug (\[0124\]–\[0129\]) drives forward
+    /// arcs only; off, it never reverses and ends `stuck` where only
+    /// backing up would go on.
+    pub arc_reverse: bool,
+    /// Whether arc Bug keeps the obstacle side judged at H until L, as
+    /// \[0128\]–\[0129\] read (the side is judged on entering boundary
+    /// following, each later turn repeats it). Off (bugsim's default), the
+    /// side is judged again whenever an antenna touches during the circuit.
+    pub arc_side_fixed: bool,
     /// The run ends at the goal when the reference point is this close.
     pub goal_tolerance: f64,
     /// Step limit: the run ends with `step_limit` after this many cycles.
@@ -143,9 +160,12 @@ impl Default for Params {
             small_rect_width: 0.0,
             large_rect_width: 0.0,
             rect_antenna_length: 0.0,
+            rect_antenna_from_front: false,
             straight_distance: 0.0,
             approach_angle_deg: 0.0,
             leave_margin: 0.0,
+            arc_reverse: false,
+            arc_side_fixed: false,
             goal_tolerance: 0.0,
             max_steps: 0,
             stuck_steps: 0,
@@ -162,6 +182,16 @@ impl Params {
     /// The car's body rectangle.
     pub fn body(&self) -> Body {
         Body::new(self.car_length, self.car_width)
+    }
+
+    /// How far arc Bug's rectangular antennae reach ahead of the reference
+    /// point (the body centre): `rect_antenna_length`, plus half the body
+    /// length when it is measured from the body's front.
+    pub fn rect_antenna_reach(&self) -> f64 {
+        match self.rect_antenna_from_front {
+            true => self.car_length / 2.0 + self.rect_antenna_length,
+            false => self.rect_antenna_length,
+        }
     }
 
     /// Largest rotation per cycle, radians: a pure rotation moves no point of

@@ -84,6 +84,8 @@ pub enum Range {
     AtLeastOne,
     /// A whole number in 1..=64.
     OneTo64,
+    /// A switch: 0 (off) or 1 (on).
+    Switch,
 }
 
 /// The message of a value that is not above 0; the bounded ranges above 0
@@ -105,6 +107,7 @@ impl Range {
             Range::AboveOne => "(1, 100]",
             Range::AtLeastOne => ">= 1",
             Range::OneTo64 => "1..=64",
+            Range::Switch => "0 or 1",
         }
     }
 
@@ -128,6 +131,7 @@ impl Range {
             Range::Whole => (true, ""),
             Range::AtLeastOne => (value >= 1.0, "must be at least 1"),
             Range::OneTo64 => ((1.0..=64.0).contains(&value), "must lie in 1..=64"),
+            Range::Switch => (value == 0.0 || value == 1.0, "must be 0 (off) or 1 (on)"),
         };
         if ok {
             Ok(())
@@ -155,6 +159,12 @@ pub(super) enum Field {
     Count {
         get: fn(&Params) -> u32,
         set: fn(&mut Params, u32),
+    },
+    /// A `bool` field (a switch), read as 0 or 1 and parsed from `0`/`1`,
+    /// `off`/`on` or `false`/`true`.
+    Switch {
+        get: fn(&Params) -> bool,
+        set: fn(&mut Params, bool),
     },
 }
 
@@ -189,6 +199,7 @@ impl ParamSpec {
             Field::Real { get, .. } => get(p),
             Field::Whole { get, .. } => get(p) as f64,
             Field::Count { get, .. } => f64::from(get(p)),
+            Field::Switch { get, .. } => f64::from(u8::from(get(p))),
         }
     }
 
@@ -211,6 +222,11 @@ impl ParamSpec {
                 let count = u32::try_from(n).or_else(|_| self.check(n as f64).map(|()| u32::MAX))?;
                 set(p, count);
             }
+            Field::Switch { set, .. } => match trimmed {
+                "1" | "on" | "true" => set(p, true),
+                "0" | "off" | "false" => set(p, false),
+                _ => return Err(bad("switch (0 or 1)")),
+            },
         }
         Ok(())
     }
@@ -220,7 +236,8 @@ impl ParamSpec {
         self.default
     }
 
-    /// Whether it takes whole numbers only (counts, seeds, limits).
+    /// Whether it takes whole numbers only (counts, seeds, limits,
+    /// switches).
     pub fn is_whole(&self) -> bool {
         !matches!(self.field, Field::Real { .. })
     }
@@ -236,14 +253,26 @@ impl ParamSpec {
         self.range.check(self.key, value)
     }
 
+    /// Whether it is a switch (0 off, 1 on).
+    pub fn is_switch(&self) -> bool {
+        matches!(self.field, Field::Switch { .. })
+    }
+
     /// Writes its default into `p` (used by `Params::default`).
     pub(super) fn write_default(&self, p: &mut Params) {
-        // The defaults are small whole numbers where the field is whole,
+        self.write(p, self.default);
+    }
+
+    /// Writes `value` into `p`, unchecked (the defaults and the presets'
+    /// values, which the tests check against the ranges).
+    pub(super) fn write(&self, p: &mut Params, value: f64) {
+        // These values are small whole numbers where the field is whole,
         // so these casts are exact (the table's tests check each one).
         match self.field {
-            Field::Real { set, .. } => set(p, self.default),
-            Field::Whole { set, .. } => set(p, self.default as u64),
-            Field::Count { set, .. } => set(p, self.default as u32),
+            Field::Real { set, .. } => set(p, value),
+            Field::Whole { set, .. } => set(p, value as u64),
+            Field::Count { set, .. } => set(p, value as u32),
+            Field::Switch { set, .. } => set(p, value != 0.0),
         }
     }
 }

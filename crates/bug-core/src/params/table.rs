@@ -36,6 +36,16 @@ macro_rules! count {
     };
 }
 
+/// The accessor of a `bool` field (a switch).
+macro_rules! switch {
+    ($field:ident) => {
+        Field::Switch {
+            get: |p| p.$field,
+            set: |p, v| p.$field = v,
+        }
+    };
+}
+
 /// Every parameter of a run, in the order of the [`Params`](super::Params) fields (the
 /// order of [`PARAM_NAMES`] and of the TOML/JSON format).
 pub const PARAM_TABLE: &[ParamSpec] = &[
@@ -244,10 +254,20 @@ pub const PARAM_TABLE: &[ParamSpec] = &[
         label: "Rectangle antenna length",
         group: ParamGroup::ArcAntennae,
         unit: "cells",
-        doc: "length of both rectangular antennae, from the body centre",
+        doc: "length of both rectangular antennae, from the body centre or front (rect_antenna_from_front)",
         range: Range::Positive,
         default: 65.0,
         field: real!(rect_antenna_length),
+    },
+    ParamSpec {
+        key: "rect_antenna_from_front",
+        label: "Antenna length from the body front",
+        group: ParamGroup::ArcAntennae,
+        unit: "",
+        doc: "1: rect_antenna_length is measured from the body front, as [0106] reads (L = xDs − xv, xv on the front); 0: from the body centre",
+        range: Range::Switch,
+        default: 0.0,
+        field: switch!(rect_antenna_from_front),
     },
     ParamSpec {
         key: "straight_distance",
@@ -278,6 +298,26 @@ pub const PARAM_TABLE: &[ParamSpec] = &[
         range: Range::NonNegative,
         default: 1.0,
         field: real!(leave_margin),
+    },
+    ParamSpec {
+        key: "arc_reverse",
+        label: "Arc Bug may reverse",
+        group: ParamGroup::BoundaryFollowing,
+        unit: "",
+        doc: "1: arc Bug backs up in a multi-point turn when no forward way is on (bugsim's addition); 0: never, as [0124]–[0129] drive forward arcs only",
+        range: Range::Switch,
+        default: 1.0,
+        field: switch!(arc_reverse),
+    },
+    ParamSpec {
+        key: "arc_side_fixed",
+        label: "Arc Bug obstacle side fixed H to L",
+        group: ParamGroup::BoundaryFollowing,
+        unit: "",
+        doc: "1: arc Bug keeps the obstacle side judged at H until L ([0128]–[0129]); 0: judged again at every antenna touch",
+        range: Range::Switch,
+        default: 0.0,
+        field: switch!(arc_side_fixed),
     },
     ParamSpec {
         key: "goal_tolerance",

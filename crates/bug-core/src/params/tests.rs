@@ -166,6 +166,17 @@ fn each_row_reaches_the_field_its_key_names() {
     );
     for spec in PARAM_TABLE {
         let mut p = Params::default();
+        if spec.is_switch() {
+            let flipped = 1.0 - spec.default_value();
+            spec.set_text(&mut p, if flipped == 1.0 { " on " } else { " off " })
+                .expect("a switch parses on and off");
+            assert_eq!(spec.get(&p), flipped, "{}", spec.key);
+            let mut changed = json(&p);
+            assert_eq!(changed[spec.key].as_bool(), Some(flipped == 1.0), "{}", spec.key);
+            changed[spec.key] = base[spec.key].clone();
+            assert_eq!(changed, base, "{} changes only its field", spec.key);
+            continue;
+        }
         spec.set_text(&mut p, " 7 ").expect("7 parses for every kind");
         assert_eq!(spec.get(&p), 7.0, "{}", spec.key);
         let mut changed = json(&p);
@@ -279,5 +290,44 @@ fn algorithm_names_parse_and_the_error_lists_them() {
     assert_eq!(
         e.to_string(),
         "unknown algorithm 'warp-bug' (known: go-to-goal, polyline-bug, arc-bug, bug0, bug1, bug2, dist-bug, alg1, alg2, tangent-bug)"
+    );
+}
+
+#[test]
+fn a_switch_takes_0_1_on_off_true_false_and_nothing_else() {
+    let mut p = Params::default();
+    for (text, on) in [
+        ("0", false),
+        ("on", true),
+        ("false", false),
+        ("1", true),
+        ("off", false),
+        ("true", true),
+    ] {
+        p.set("arc_reverse", text).expect("a switch word");
+        assert_eq!(p.arc_reverse, on, "{text}");
+    }
+    let e = p.set("arc_reverse", "2").expect_err("not a switch");
+    assert_eq!(
+        e.to_string(),
+        "parameter arc_reverse: '2' is not a valid switch (0 or 1)"
+    );
+    assert_eq!(
+        Range::Switch.check("arc_reverse", 0.5).map_err(|e| e.to_string()),
+        Err("arc_reverse = 0.5 is out of range: must be 0 (off) or 1 (on)".into())
+    );
+}
+
+#[test]
+fn the_antenna_reach_counts_from_the_front_only_when_asked() {
+    let mut p = Params::default();
+    assert_eq!(p.rect_antenna_reach(), 65.0);
+    p.rect_antenna_from_front = true;
+    assert_eq!(p.rect_antenna_reach(), 15.0 + 65.0);
+    p.rect_antenna_length = 140.0;
+    let e = p.validate().expect_err("155 beyond the sensor's 150");
+    assert!(
+        e.to_string().contains("car_length / 2 + rect_antenna_length = 155"),
+        "{e}"
     );
 }

@@ -89,15 +89,15 @@ pub const CROSS_RULES: &[CrossRule] = &[
         },
     },
     CrossRule {
-        doc: "`car_length / 2 < rect_antenna_length < sensor_range`: they reach past the body front and stay in sight",
+        doc: "`car_length / 2 < reach < sensor_range`, reach = `rect_antenna_length` (+ `car_length / 2` with `rect_antenna_from_front`): they reach past the body front and stay in sight",
         check: |p| {
-            nested(
-                "car_length / 2",
-                p.car_length / 2.0,
-                "rect_antenna_length",
-                p.rect_antenna_length,
-            )?;
-            within_sensor("rect_antenna_length", p.rect_antenna_length, p)
+            let name = match p.rect_antenna_from_front {
+                true => "car_length / 2 + rect_antenna_length",
+                false => "rect_antenna_length",
+            };
+            let reach = p.rect_antenna_reach();
+            nested("car_length / 2", p.car_length / 2.0, name, reach)?;
+            within_sensor(name, reach, p)
         },
     },
     CrossRule {

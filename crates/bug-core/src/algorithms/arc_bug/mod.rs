@@ -1,16 +1,20 @@
 //! Arc Bug (圆弧 BUG), patent CN 104020674 A, paragraphs \[0123\]–\[0129\]:
 //! the polyline Bug's two modes for a four-wheeled car that cannot turn on
 //! the spot. Every step is a straight step or an arc of radius at least
-//! `min_turn_radius`, forwards or (in a multi-point turn) backwards, never
-//! a turn on the spot; boundary following picks its arcs from the
-//! tentacles.
+//! `min_turn_radius`, forwards or (in a multi-point turn, unless
+//! `arc_reverse` is off) backwards, never a turn on the spot; boundary
+//! following picks its arcs from the tentacles.
 //!
 //! Entry point: [`ArcBug`], a state machine over [`State`] with a pure
 //! `decide` (same perceptions in, same decisions out).
 //!
 //! # Antennae (触角)
-//! Two rectangles from the body centre forward, `rect_antenna_length` (65)
-//! long, centred on the heading. The patent prints the widths as "32, 38"
+//! Two rectangles from the body centre forward, centred on the heading,
+//! reaching `rect_antenna_length` (65) ahead of the centre, 50 past the
+//! front; with `rect_antenna_from_front` (the patent-literal preset) 65
+//! past the front, as the mouse sizing \[0106\] measures it (L = |xDs −
+//! xv|, xv on the body's front), 80 ahead of the centre
+//! ([`Params::rect_antenna_reach`]). The patent prints the widths as "32, 38"
 //! without saying which is which; the inner antenna must be the narrower,
 //! so [`INNER`] = **Drecs**, `small_rect_width` 32, and [`OUTER`] =
 //! **Drecb**, `large_rect_width` 38. Drecs touching starts boundary
@@ -45,7 +49,9 @@
 //! which Drecs (65 from the centre) reaches past the front. So the hit
 //! point H is where Drecs touches *or* where the free length along the
 //! path drops to `turn_room`, whichever comes first; the same deadline
-//! ends straight legs and, with Drecb clear, avoid-turns.
+//! ends straight legs and, with Drecb clear, avoid-turns. (Measured from
+//! the front, Drecs reaches 65 past it, beyond `turn_room`: then a wall met
+//! head-on is touched first.)
 //!
 //! # g(m) — the straight leg
 //! With m the distance from the body to the nearest remembered obstacle
@@ -84,7 +90,8 @@
 //! the same lap; a return to H closes it only after the car has gone twice
 //! the radius away again since the resumption, so the leave's own drive
 //! back to near H is not taken for a lap. `stuck` only when neither a forward motion nor a reversing
-//! step passes the guard, or when the car has backed up 20 car lengths
+//! step passes the guard (with `arc_reverse` off: when no forward motion
+//! passes), or when the car has backed up 20 car lengths
 //! (`REVERSE_BUDGET`) since the last new H or L: a dead end that backing
 //! up cannot solve (multi-point turns that get it nowhere, e.g. a car
 //! rocking between a forward and a reversing step), in bounded steps.
@@ -110,14 +117,25 @@
 //! | … or the car is aligned with T and the leave condition holds (go to T) | `approach_turn`: `leave_holds` → [`State::GoToGoal`] |
 //! | ends at T | the simulation's goal check |
 //!
-//! | (silent) no forward way on | `avoid_turn` → `manoeuvre`: multi-point turn with [`State::Reverse`] |
+//! | (silent) no forward way on | `avoid_turn` → `manoeuvre`: multi-point turn with [`State::Reverse`] (none with `arc_reverse` off) |
 //!
 //! Our additions where the patent is silent: the approach-turn also ends
 //! after `approach_angle_deg` of turning (as in polyline Bug) or when no
 //! approach tentacle passes (then straight), and it takes no tentacle from
-//! whose end no tentacle is free (it would lead into a pocket); the
-//! obstacle side is fixed from H to L, so the car keeps the obstacle on
-//! one side; reversing as above.
+//! whose end no tentacle is free (it would lead into a pocket); reversing
+//! as above (`arc_reverse`, on by default).
+//!
+//! # The obstacle side
+//! The side the obstacle is kept on (avoid-turns turn away from it,
+//! approach-turns toward it) is judged at H from where the obstacle lies
+//! ahead (\[0128\]: on the left, turn right). By default it is judged
+//! again whenever an antenna touches during the circuit (`avoid_again`),
+//! so an obstacle met on the other side flips it; an obstacle seen only
+//! farther ahead keeps it. With `arc_side_fixed` (the patent-literal
+//! preset) it stays as judged at H until L, as \[0129\]'s "repeat the
+//! avoid-turn and approach-turn" and polyline Bug's \[0122\] read. A
+//! resumed circuit (a hit no closer to T than the last H) is a new entry
+//! into boundary following, so it judges the side anew in both.
 
 mod geometry;
 mod reverse;
@@ -274,11 +292,11 @@ impl ArcBug {
             antennae: [
                 Antenna {
                     name: "Drecs",
-                    shape: AntennaShape::front_rectangle(params.rect_antenna_length, params.small_rect_width),
+                    shape: AntennaShape::front_rectangle(params.rect_antenna_reach(), params.small_rect_width),
                 },
                 Antenna {
                     name: "Drecb",
-                    shape: AntennaShape::front_rectangle(params.rect_antenna_length, params.large_rect_width),
+                    shape: AntennaShape::front_rectangle(params.rect_antenna_reach(), params.large_rect_width),
                 },
             ],
             sizes: Sizes::new(params),

@@ -17,6 +17,9 @@
 //! needs to go on, so a car at the edge of its room does not rock one step
 //! forward, one step back. When the
 //! guard rejects every forward motion the car also backs up if it can.
+//! With `arc_reverse` off (the patent-literal preset) none of this
+//! happens: the car never backs up, and where only backing up would go on
+//! it drives the freest forward motion, or the run ends `stuck`.
 //! A reversing step is an arc step of radius R_min driven backwards, so
 //! the trace keeps |κ| ≤ 1/R_min and never turns on the spot. The sensor
 //! sees only ahead, so the way back is checked against the points sensed
@@ -52,7 +55,11 @@ impl ArcBug {
         }
         let forward = self.arc(follow.opposite(), s.r_min, Mode::AvoidTurn, None);
         let ahead = self.motion_free(&v.local, forward.motion, s.horizon);
-        let back = self.reverse_free(v, follow, s.reverse_min);
+        // Without `arc_reverse` the car never backs up (the patent's arc Bug).
+        let back = match s.reverse {
+            true => self.reverse_free(v, follow, s.reverse_min),
+            false => 0.0,
+        };
         let reverse = Transition::Enter(State::Reverse {
             travelled: 0.0,
             side: follow,
@@ -156,8 +163,12 @@ impl ArcBug {
     }
 
     /// When no forward motion passes the guard: a reversing leg, if backing
-    /// up passes for `reverse_min`, steered toward the obstacle side.
+    /// up passes for `reverse_min`, steered toward the obstacle side; never
+    /// without `arc_reverse`.
     pub(super) fn back_out(&mut self, v: &View<'_>) -> Option<Flow> {
+        if !self.sizes.reverse {
+            return None;
+        }
         let side = match self.circuit {
             Some(c) => c.obstacle,
             None => self.follow_side(v, None),

@@ -34,6 +34,10 @@ pub(super) struct Sizes {
     pub(super) reverse_min: f64,
     pub(super) reverse_max: f64,
     pub(super) sensor_range: f64,
+    /// `arc_reverse`: whether a multi-point turn may back up.
+    pub(super) reverse: bool,
+    /// `arc_side_fixed`: whether the obstacle side stays as judged at H.
+    pub(super) side_fixed: bool,
 }
 
 impl Sizes {
@@ -71,6 +75,8 @@ impl Sizes {
             reverse_min: REVERSE_MIN.max(2.0 * p.step),
             reverse_max: p.car_length,
             sensor_range: p.sensor_range,
+            reverse: p.arc_reverse,
+            side_fixed: p.arc_side_fixed,
         }
     }
 }

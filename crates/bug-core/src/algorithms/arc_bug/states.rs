@@ -53,12 +53,14 @@ impl ArcBug {
         }
     }
 
-    /// Enters an avoid-turn away from the obstacle now in the way. The side
-    /// is decided anew, as the patent says, only when an antenna touches:
-    /// an obstacle seen farther ahead is part of the one being followed.
+    /// Enters an avoid-turn away from the obstacle now in the way. By
+    /// default the side is judged anew whenever an antenna touches (\[0128\]
+    /// judges it at each avoid-turn): an obstacle seen farther ahead is
+    /// part of the one being followed. With `arc_side_fixed` the side
+    /// judged at H is kept until L.
     pub(super) fn avoid_again(&mut self, v: &View<'_>) -> Flow {
         let current = self.circuit.map(|c| c.obstacle);
-        let touched = v.outer.hit || v.inner.hit;
+        let touched = (v.outer.hit || v.inner.hit) && !(self.sizes.side_fixed && current.is_some());
         let follow = if touched {
             Some(self.follow_side(v, current))
         } else {
