@@ -73,6 +73,10 @@ pub struct PlanArgs {
     /// .map), native or a number.
     #[arg(long)]
     pub scale: Option<Scale>,
+    /// Parameter preset applied before the file and the `--set`s: default
+    /// or patent-literal (docs/cli.md).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
     /// Parameter file (TOML).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -331,12 +335,12 @@ impl PlanArgs {
         Ok(())
     }
 
-    /// Batch parameters: the patent defaults with step 1.0, then the file
-    /// and `--set`s.
+    /// Batch parameters: the patent defaults (or the preset) with step 1.0,
+    /// then the file and `--set`s.
     fn params(&self) -> Result<Params> {
         let mut sets = vec![String::from("step=1.0")];
         sets.extend(self.sets.iter().cloned());
-        load_params(self.params.as_deref(), &sets)
+        load_params(self.preset.as_deref(), self.params.as_deref(), &sets)
     }
 
     /// Loads the parameters, the maps and the problems (only shard `I/N`'s

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, anyhow, bail};
 use bug_core::number::MAX_LENGTH;
-use bug_core::params::{ParamError, param_spec};
+use bug_core::params::{ParamError, Preset, param_spec};
 use bug_core::prelude::*;
 use serde::Deserialize as _;
 
@@ -91,9 +91,13 @@ pub fn file_name(path: &Path) -> String {
         .map_or_else(|| path.display().to_string(), |n| n.to_string_lossy().into_owned())
 }
 
-/// Parameters: the patent defaults, then `--params FILE.toml`, then each
-/// `--set KEY=VALUE` in order; validated at the end.
-pub fn load_params(file: Option<&Path>, sets: &[String]) -> Result<Params> {
+/// Parameters: the patent defaults, then `--preset NAME`, then `--params
+/// FILE.toml`, then each `--set KEY=VALUE` in order; validated at the end.
+pub fn load_params(preset: Option<&str>, file: Option<&Path>, sets: &[String]) -> Result<Params> {
+    let preset: Preset = match preset {
+        Some(name) => name.parse().map_err(|e| anyhow!("--preset {name}: {e}"))?,
+        None => Preset::Default,
+    };
     let mut params = match file {
         Some(path) => {
             let text = std::fs::read_to_string(path).with_context(|| format!("{}", path.display()))?;
@@ -104,9 +108,12 @@ pub fn load_params(file: Option<&Path>, sets: &[String]) -> Result<Params> {
             if let Some(key) = table.keys().find(|k| param_spec(k).is_none()) {
                 bail!("{}: {}", path.display(), ParamError::UnknownName(key.clone()));
             }
-            Params::deserialize(table).map_err(|e| anyhow!("{}: {}", path.display(), one_line(&e.to_string())))?
+            // The file's keys on top of the preset's parameters.
+            let mut merged = toml::Table::try_from(preset.params()).context("the preset's parameters")?;
+            merged.extend(table);
+            Params::deserialize(merged).map_err(|e| anyhow!("{}: {}", path.display(), one_line(&e.to_string())))?
         }
-        None => Params::default(),
+        None => preset.params(),
     };
     for s in sets {
         let (k, v) = s

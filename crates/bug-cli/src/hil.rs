@@ -52,6 +52,10 @@ pub struct HilArgs {
     /// Algorithm name (e.g. polyline-bug, arc-bug).
     #[arg(long)]
     pub algo: String,
+    /// Parameter preset applied before the file and the `--set`s: default
+    /// or patent-literal (docs/cli.md).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
     /// Parameter file (TOML, keys as in `--set`).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -93,7 +97,7 @@ pub fn execute(args: &HilArgs) -> Result<()> {
     let addrs = listen_addresses(listen, args)?;
     let config = Config {
         algorithm: parse_algorithm(&args.algo)?,
-        params: load_params(args.params.as_deref(), &args.sets)?,
+        params: load_params(args.preset.as_deref(), args.params.as_deref(), &args.sets)?,
         map: args.map.as_deref().map(load_map).transpose()?.map(Arc::new),
         scale: args.scale,
     };

@@ -54,6 +54,10 @@ pub struct ScenarioArgs {
     /// Place the goal this far ahead of the start (the patent's walk distance).
     #[arg(long)]
     pub walk: Option<f64>,
+    /// Parameter preset applied before the file and the `--set`s: default
+    /// or patent-literal (docs/cli.md).
+    #[arg(long, value_name = "NAME")]
+    pub preset: Option<String>,
     /// Parameter file (TOML, keys as in `--set`).
     #[arg(long)]
     pub params: Option<PathBuf>,
@@ -67,7 +71,7 @@ impl ScenarioArgs {
     /// in its trace, and the map's name for the summary.
     pub fn build(&self, trace_every: u64) -> Result<(Scenario, String)> {
         let algorithm = parse_algorithm(&self.algo)?;
-        let mut params = load_params(self.params.as_deref(), &self.sets)?;
+        let mut params = load_params(self.preset.as_deref(), self.params.as_deref(), &self.sets)?;
         if trace_every == 0 {
             bail!("--trace-every 0: must be at least 1");
         }

@@ -17,6 +17,7 @@ mod hil;
 mod hil_soak;
 mod map_cmd;
 mod online;
+mod preset;
 mod run_render;
 mod scans;
 mod study;

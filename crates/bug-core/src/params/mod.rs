@@ -5,9 +5,12 @@
 //! accessor: see [`ParamSpec`]); [`Params::set`] / [`Params::get`] by key,
 //! as `bugsim run --set KEY=VALUE`; [`Params::validate`] (each row's
 //! [`Range`], then the [`CROSS_RULES`] between parameters);
-//! [`Scenario`] = map + start + goal + parameters + [`AlgorithmKind`].
+//! [`Scenario`] = map + start + goal + parameters + [`AlgorithmKind`];
+//! [`Preset`], a named set of values on top of the defaults
+//! (`--preset patent-literal`).
 
 mod error;
+mod preset;
 mod scenario;
 mod spec;
 mod table;
@@ -20,6 +23,7 @@ use alloc::string::ToString;
 use core::f64::consts::PI;
 
 pub use error::{ParamError, nearest_key};
+pub use preset::{Preset, PresetValue, UnknownPreset};
 pub use scenario::{AlgorithmKind, Scenario, UnknownAlgorithm};
 pub use spec::{ParamGroup, ParamSpec, Range};
 pub use table::{PARAM_NAMES, PARAM_TABLE, param_spec};
