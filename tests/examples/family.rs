@@ -5,6 +5,7 @@
 //! ```text
 //! cargo run --release -p bug-tests --example family -- doorway polyline-bug
 //! cargo run --release -p bug-tests --example family -- rooms arc-bug 17 target/fam
+//! cargo run --release -p bug-tests --example family -- --preset patent-literal doorway arc-bug
 //! ```
 //!
 //! With a seed and a folder it runs only that map and writes `<family>-<seed>.png`
@@ -18,6 +19,7 @@ use std::path::Path;
 use std::process::ExitCode;
 
 use bug_core::io::save_image_map;
+use bug_core::params::Preset;
 use bug_core::prelude::*;
 use bug_core::reach::{Reachable, reach_scenario};
 use bug_tests::families::{FAMILY_MAPS, Family};
@@ -27,12 +29,26 @@ fn family(name: &str) -> Option<Family> {
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    let preset = match args.iter().position(|a| a == "--preset") {
+        Some(i) if i + 1 < args.len() => {
+            let name = args.remove(i + 1);
+            args.remove(i);
+            match name.parse::<Preset>() {
+                Ok(p) => p,
+                Err(e) => {
+                    eprintln!("family: --preset {name}: {e}");
+                    return ExitCode::from(2);
+                }
+            }
+        }
+        _ => Preset::Default,
+    };
     let (Some(fam), Some(kind)) = (
         args.first().and_then(|a| family(a)),
         args.get(1).and_then(|a| a.parse::<AlgorithmKind>().ok()),
     ) else {
-        eprintln!("usage: family <doorway|rectangles|rooms|slit> <algorithm> [seed [folder]]");
+        eprintln!("usage: family [--preset NAME] <doorway|rectangles|rooms|slit> <algorithm> [seed [folder]]");
         return ExitCode::from(2);
     };
     let seeds: Vec<u64> = match args.get(2).map(|s| s.parse::<u64>()) {
@@ -45,7 +61,8 @@ fn main() -> ExitCode {
     };
     let mut tally: BTreeMap<String, usize> = BTreeMap::new();
     for &seed in &seeds {
-        let scenario = fam.scenario(seed, kind);
+        let mut scenario = fam.scenario(seed, kind);
+        preset.apply(&mut scenario.params);
         let reach = reach_scenario(&scenario).ok();
         let verdict = reach.as_ref().map_or(Reachable::Unsure, |r| r.verdict);
         let shortest = reach.and_then(|r| r.shortest).unwrap_or(f64::NAN);
@@ -96,7 +113,7 @@ fn dump(scenario: &Scenario, fam: Family, seed: u64, dir: &Path) {
     }
     let s = scenario.start;
     println!(
-        "bugsim run --map {} --algo {} --start {},{},{} --goal {},{} --set step={}",
+        "bugsim run --map {} --algo {} --start {},{},{} --goal {},{} --set step={} --preset {}",
         png.display(),
         scenario.algorithm.name(),
         s.x,
@@ -104,6 +121,7 @@ fn dump(scenario: &Scenario, fam: Family, seed: u64, dir: &Path) {
         s.theta.to_degrees(),
         scenario.goal.x,
         scenario.goal.y,
-        scenario.params.step
+        scenario.params.step,
+        Preset::of(&scenario.params).map_or("default", Preset::name)
     );
 }
