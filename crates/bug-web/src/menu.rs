@@ -3,6 +3,7 @@
 //! Entry points: [`menu_bar`], [`shortcuts`]. Every entry pushes an
 //! [`Action`], the same ones the tool bar and the JavaScript API use.
 
+use bug_core::params::Preset;
 use bug_core::prelude::*;
 use egui::{Key, KeyboardShortcut, Modifiers};
 
@@ -128,6 +129,7 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
         }
     });
     out.push_if(ui.button("Parameters…").clicked(), Action::OpenParams);
+    ui.menu_button("Parameter preset", |ui| preset_menu(app, ui, out));
     ui.menu_button("Size car and antennae with the mouse", |ui| {
         for kind in [SizingKind::Polyline, SizingKind::Arc] {
             let clicked = ui.button(format!("{}…", kind.label())).clicked();
@@ -156,6 +158,40 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     out.push_if(key_button(ui, "Stop (pause)", "Space").clicked(), Action::Stop);
     out.push_if(key_button(ui, "Step one cycle", ".").clicked(), Action::Step);
     out.push_if(key_button(ui, "Reset to start", "R").clicked(), Action::Reset);
+}
+
+/// Run → Parameter preset: one radio per preset, checked when the
+/// parameters are in it; choosing one writes its values over the
+/// parameters in force (the others stay), undoably like any parameter
+/// change.
+fn preset_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
+    let current = Preset::of(&app.doc().params);
+    for &preset in Preset::ALL {
+        let mut params = app.doc().params.clone();
+        preset.apply(&mut params);
+        // A preset that cannot run with the other parameters in force
+        // (an antenna from the front beyond the sensor) is greyed out.
+        let refused = params.validate().err().map(|e| e.to_string());
+        let radio = egui::RadioButton::new(current == Some(preset), format!("Preset: {}", preset.label()));
+        let clicked = ui
+            .add_enabled(refused.is_none(), radio)
+            .on_hover_text(preset_hint(preset))
+            .on_disabled_hover_text(refused.unwrap_or_default())
+            .clicked();
+        out.push_if(clicked, Action::SetParams(params));
+    }
+}
+
+/// What a preset sets, one line per value, for its tooltip.
+pub fn preset_hint(preset: Preset) -> String {
+    match preset.values() {
+        [] => "bugsim's reading: the parameter table's defaults".to_string(),
+        values => values
+            .iter()
+            .map(|v| format!("{} = {} — {}", v.key, v.value, v.why))
+            .collect::<Vec<_>>()
+            .join("\n"),
+    }
 }
 
 fn view_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {

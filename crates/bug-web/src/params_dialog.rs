@@ -11,9 +11,12 @@
 //! defaults on a fresh window). Apply takes the fields in table order: a
 //! field is accepted only if the core parses it and `Params::validate`
 //! accepts the parameters with it; a rejected field keeps its old value and
-//! shows the core's message. Reset to defaults puts the patent defaults back.
+//! shows the core's message. Reset to defaults puts the patent defaults back;
+//! a preset button writes that preset's values over the fields in force
+//! (`bug_core::params::Preset`). Parameters changed elsewhere while the
+//! dialog is open (the Run menu's preset, undo) reload its fields.
 
-use bug_core::params::{PARAM_TABLE, ParamGroup, ParamSpec, param_spec};
+use bug_core::params::{PARAM_TABLE, ParamGroup, ParamSpec, Preset, param_spec};
 use bug_core::prelude::*;
 
 /// The label of a parameter's field: its human name, and its unit in
@@ -79,6 +82,8 @@ pub struct ParamsDialog {
     /// What the last Apply or Reset did, for the status: a note, or the
     /// error naming the first rejected field.
     verdict: Result<String, String>,
+    /// The parameters the fields were loaded from.
+    loaded: Params,
 }
 
 impl Default for ParamsDialog {
@@ -88,6 +93,7 @@ impl Default for ParamsDialog {
             fields: Vec::new(),
             errors: Vec::new(),
             verdict: Ok(String::new()),
+            loaded: Params::default(),
         }
     }
 }
@@ -113,6 +119,7 @@ impl ParamsDialog {
     fn load(&mut self, params: &Params) {
         self.fields = PARAM_TABLE.iter().map(|s| (s, format!("{}", s.get(params)))).collect();
         self.errors.clear();
+        self.loaded = params.clone();
     }
 
     /// The text of the field of parameter `key`.
@@ -168,6 +175,21 @@ impl ParamsDialog {
         accepted
     }
 
+    /// Writes `preset`'s values over `current` and shows them; returns the
+    /// parameters to put in force: those, or `current` unchanged (and the
+    /// core's message in the verdict) when they cannot run.
+    pub fn choose(&mut self, preset: Preset, current: &Params) -> Option<Params> {
+        let mut params = current.clone();
+        preset.apply(&mut params);
+        if let Err(e) = params.validate() {
+            self.verdict = Err(format!("Preset {} cannot run here: {e}", preset.label()));
+            return Some(current.clone());
+        }
+        self.load(&params);
+        self.verdict = Ok(format!("Preset {} applied", preset.label()));
+        Some(params)
+    }
+
     /// Shows the dialog when open, on the parameters in force; returns the
     /// parameters to put in force when the user presses Apply (the fields
     /// the core accepts) or Reset to defaults. [`ParamsDialog::verdict`]
@@ -176,9 +198,13 @@ impl ParamsDialog {
         if !self.open {
             return None;
         }
+        if self.loaded != *current {
+            self.load(current);
+        }
         let mut open = true;
         let mut apply = false;
         let mut reset = false;
+        let mut chosen = None;
         egui::Window::new("Parameters")
             .open(&mut open)
             .default_width(460.0)
@@ -193,6 +219,20 @@ impl ParamsDialog {
                     apply = ui.button("Apply").clicked();
                     reset = ui.button("Reset to defaults").clicked();
                 });
+                ui.horizontal(|ui| {
+                    ui.label("Preset:");
+                    let now = Preset::of(current);
+                    for &preset in Preset::ALL {
+                        let hint = crate::menu::preset_hint(preset);
+                        if ui
+                            .selectable_label(now == Some(preset), preset.label())
+                            .on_hover_text(hint)
+                            .clicked()
+                        {
+                            chosen = Some(preset);
+                        }
+                    }
+                });
                 ui.separator();
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     for &group in ParamGroup::ALL.iter() {
@@ -205,6 +245,9 @@ impl ParamsDialog {
         }
         if apply {
             return Some(self.apply(current));
+        }
+        if let Some(preset) = chosen {
+            return self.choose(preset, current);
         }
         if reset {
             self.load(&Params::default());

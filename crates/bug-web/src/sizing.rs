@@ -168,6 +168,11 @@ impl SizingClicks {
             // Every name above is a known float parameter, so `set` succeeds.
             let _ = p.set(name, &value.to_string());
         }
+        // The values count the antenna length from the centre; measured from
+        // the body's front it is [0106]'s |xDs − xv| itself.
+        if p.rect_antenna_from_front && self.values(kind).iter().any(|(k, _)| *k == "rect_antenna_length") {
+            p.rect_antenna_length = round_tenth(p.rect_antenna_length - p.car_length / 2.0);
+        }
         p
     }
 }
@@ -230,6 +235,11 @@ mod tests {
             (32.0, 38.0, 65.0)
         );
         assert_eq!(p, Params::default(), "the patent's arc Bug defaults");
+        // Measured from the front ([0106]), the same clicks give 50.
+        let literal = bug_core::params::Preset::PatentLiteral.params();
+        let p = SizingClicks::from_points(&pts).apply(SizingKind::Arc, &literal);
+        assert_eq!(p.rect_antenna_length, 50.0);
+        assert_eq!(p.rect_antenna_reach(), 65.0, "the same rectangle");
     }
 
     #[test]

@@ -102,8 +102,8 @@ pub fn preview_outlines(kind: SizingKind, p: &Params) -> Vec<Vec<Point>> {
             AntennaShape::front_rectangle(p.rect_length, p.rect_width),
         ],
         SizingKind::Arc => vec![
-            AntennaShape::front_rectangle(p.rect_antenna_length, p.small_rect_width),
-            AntennaShape::front_rectangle(p.rect_antenna_length, p.large_rect_width),
+            AntennaShape::front_rectangle(p.rect_antenna_reach(), p.small_rect_width),
+            AntennaShape::front_rectangle(p.rect_antenna_reach(), p.large_rect_width),
         ],
     };
     let mut out = vec![body];

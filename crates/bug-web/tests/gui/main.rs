@@ -11,5 +11,6 @@ mod common;
 mod editing;
 mod help_pages;
 mod menus;
+mod preset;
 mod reach;
 mod share;
