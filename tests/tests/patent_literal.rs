@@ -88,3 +88,26 @@ fn the_literal_antennae_reach_65_past_the_front_and_the_default_50() {
         assert!((reach - 50.0).abs() < 1e-9, "default: {reach} (65 from the centre)");
     }
 }
+
+/// The drawbot shows every path about to be driven (issue 15 item 6
+/// (e)): on cluttered the default car backs up, and the frames of those
+/// cycles draw a path that starts at the car and runs behind it.
+#[test]
+fn the_drawbot_draws_the_reversing_arc_behind_the_car() {
+    let scenario = standard_scenario("cluttered", AlgorithmKind::ArcBug, 1.0);
+    let mut sim = Simulation::new(scenario).expect("valid");
+    let mut behind = 0;
+    for _ in 0..400 {
+        if sim.step().is_some() {
+            break;
+        }
+        let f = sim.frame();
+        let Some(path) = f.tentacle else { continue };
+        let (c, s) = (f.pose.theta.cos(), f.pose.theta.sin());
+        let along = |p: &Point| (p.x - f.pose.x) * c + (p.y - f.pose.y) * s;
+        if path.len() > 2 && path[1..].iter().all(|p| along(p) < 0.0) {
+            behind += 1;
+        }
+    }
+    assert!(behind > 0, "no frame drew a path behind the car");
+}

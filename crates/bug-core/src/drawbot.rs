@@ -10,8 +10,33 @@ use alloc::vec::Vec;
 use crate::action::{Mode, Outcome};
 use crate::antenna::{Antenna, AntennaReading};
 use crate::collision::{Body, body_polygon};
+use crate::drive::Motion;
 use crate::geom::{Point, Pose};
-use crate::tentacle::TentacleSet;
+use crate::tentacle::{Tentacle, TentacleSet};
+
+/// Samples of the drawn arc, at most this far apart (map units).
+const ARC_SPACING: f64 = 2.0;
+
+/// The arc `motion` drives from `pose`, `length` of path (backwards when
+/// the motion reverses), as world points from the car; `None` for a motion
+/// that is no arc or a length that is not positive.
+pub fn planned_arc(pose: &Pose, motion: Motion, length: f64) -> Option<Vec<Point>> {
+    let Motion::Arc { side, radius, distance } = motion else {
+        return None;
+    };
+    if !(length > 0.0 && length.is_finite() && radius.is_finite()) {
+        return None;
+    }
+    let n = libm::ceil(length / ARC_SPACING).max(1.0) as usize;
+    let sign = if distance < 0.0 { -1.0 } else { 1.0 };
+    let points = (0..=n)
+        .map(|k| {
+            let s = sign * length * k as f64 / n as f64;
+            pose.to_world(Tentacle::pose_at(side, radius, s).position())
+        })
+        .collect();
+    Some(points)
+}
 
 /// One antenna's outline in the world, and whether it touches an obstacle.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,7 +62,10 @@ pub struct Frame {
     pub body: [Point; 4],
     /// Antenna outlines.
     pub antennae: Vec<AntennaOutline>,
-    /// The tentacle being driven (world points from the car forward).
+    /// The path about to be driven, in world points from the car: the
+    /// chosen tentacle, or else, when this cycle's motion is an arc (a
+    /// pursuit arc, a reversing arc), that arc for the tentacle length —
+    /// backwards from the car when it reverses ([`planned_arc`]).
     pub tentacle: Option<Vec<Point>>,
     /// Sensed obstacle points of the last scan.
     pub scan_points: Vec<Point>,
@@ -74,6 +102,9 @@ pub struct DrawInput<'a> {
     pub readings: &'a [AntennaReading],
     /// The tentacle set and the chosen tentacle's index.
     pub tentacle: Option<(&'a TentacleSet, usize)>,
+    /// This cycle's motion and how far ahead to draw it (the tentacle
+    /// length), shown when no tentacle is chosen and it is an arc.
+    pub motion: Option<(Motion, f64)>,
     /// Sensed points of the last scan.
     pub scan_points: &'a [Point],
     /// Trail so far.
@@ -111,7 +142,8 @@ pub fn draw(input: &DrawInput<'_>) -> Frame {
         .collect();
     let tentacle = input
         .tentacle
-        .and_then(|(set, i)| set.tentacles.get(i).map(|t| t.world_points(&input.pose)));
+        .and_then(|(set, i)| set.tentacles.get(i).map(|t| t.world_points(&input.pose)))
+        .or_else(|| input.motion.and_then(|(m, length)| planned_arc(&input.pose, m, length)));
     Frame {
         step: input.step,
         pose: input.pose,
@@ -127,5 +159,50 @@ pub fn draw(input: &DrawInput<'_>) -> Frame {
         leaves: input.leaves.to_vec(),
         collision: input.collision,
         outcome: input.outcome,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geom::Side;
+
+    #[test]
+    fn a_reversing_arc_is_drawn_behind_the_car_on_its_circle() {
+        let pose = Pose::new(10.0, 20.0, 0.0);
+        let back = Motion::Arc {
+            side: Side::Left,
+            radius: 60.0,
+            distance: -0.5,
+        };
+        let points = planned_arc(&pose, back, 30.0).expect("an arc");
+        assert_eq!(points[0], Point::new(10.0, 20.0), "from the reference point");
+        for p in &points[1..] {
+            assert!(p.x < 10.0, "behind the car: {p:?}");
+            // On the circle of radius 60 round the centre (10, 80), left of the car.
+            let r = libm::hypot(p.x - 10.0, p.y - 80.0);
+            assert!((r - 60.0).abs() < 1e-9, "{r}");
+        }
+        let end = points[points.len() - 1];
+        let chord = libm::hypot(end.x - 10.0, end.y - 20.0);
+        assert!(
+            (chord - 2.0 * 60.0 * libm::sin(30.0 / 120.0)).abs() < 1e-9,
+            "30 of path: {chord}"
+        );
+    }
+
+    #[test]
+    fn only_arcs_are_drawn() {
+        let pose = Pose::new(0.0, 0.0, 0.0);
+        assert!(planned_arc(&pose, Motion::Straight { distance: 1.0 }, 30.0).is_none());
+        assert!(planned_arc(&pose, Motion::Turn { angle: 0.1 }, 30.0).is_none());
+        let arc = Motion::Arc {
+            side: Side::Right,
+            radius: 90.0,
+            distance: 1.0,
+        };
+        assert!(planned_arc(&pose, arc, 0.0).is_none(), "no length, nothing to draw");
+        let ahead = planned_arc(&pose, arc, 30.0).expect("an arc");
+        assert!(ahead[1..].iter().all(|p| p.x > 0.0 && p.y < 0.0), "ahead, to the right");
     }
 }

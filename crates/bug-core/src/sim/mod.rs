@@ -68,6 +68,8 @@ pub struct Simulation {
     min_clearance: f64,
     mode: Mode,
     tentacle: Option<usize>,
+    /// This cycle's motion (the drawbot draws it when it is an arc).
+    motion: Option<Motion>,
     last_scan: Option<Scan>,
     trail: Vec<Point>,
     trace: Option<Trace>,
@@ -106,6 +108,7 @@ impl Simulation {
             min_clearance,
             mode: Mode::Align,
             tentacle: None,
+            motion: None,
             last_scan: None,
             trail: alloc::vec![start.position()],
             trace: None,
@@ -160,6 +163,7 @@ impl Simulation {
         let decision = self.pilot.decide(self.steps, self.pose, perceived);
         self.mode = decision.mode;
         self.tentacle = decision.tentacle;
+        self.motion = decision.finish.is_none().then_some(decision.motion);
         for e in &decision.events {
             match *e {
                 Event::Hit(h) => self.hits.push(h),
@@ -260,6 +264,7 @@ impl Simulation {
             antennae: self.pilot.antennae(),
             readings,
             tentacle: self.tentacle.map(|i| (self.pilot.tentacle_set(), i)),
+            motion: self.motion.map(|m| (m, self.pilot.tentacle_set().length)),
             scan_points: self.last_scan.as_ref().map_or(&[], |s| &s.points),
             trail: &self.trail,
             start: self.scenario.start,
