@@ -331,3 +331,22 @@ fn the_antenna_reach_counts_from_the_front_only_when_asked() {
         "{e}"
     );
 }
+
+/// Files written before the switches existed load with today's behaviour:
+/// a missing switch takes its default.
+#[cfg(feature = "serde")]
+#[test]
+fn a_file_without_the_switches_loads_with_their_defaults() {
+    let p: Params = serde_json::from_str(r#"{"step": 1.0, "car_length": 30.0}"#).expect("an old file");
+    assert_eq!(
+        p,
+        Params {
+            step: 1.0,
+            ..Params::default()
+        }
+    );
+    assert!(p.arc_reverse && !p.rect_antenna_from_front && !p.arc_side_fixed);
+    let literal: Params =
+        serde_json::from_str(r#"{"arc_reverse": false, "rect_antenna_from_front": true}"#).expect("switches");
+    assert!(!literal.arc_reverse && literal.rect_antenna_from_front && !literal.arc_side_fixed);
+}
