@@ -12,6 +12,7 @@ mod compare;
 mod editing;
 mod help_pages;
 mod menus;
+mod preset;
 mod reach;
 mod replay;
 mod share;
