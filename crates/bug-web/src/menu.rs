@@ -138,7 +138,6 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
         }
     });
     out.push_if(ui.button("Parameters…").clicked(), Action::OpenParams);
-    ui.menu_button("Parameter preset", |ui| preset_menu(app, ui, out));
     ui.menu_button("Size car and antennae with the mouse", |ui| {
         for kind in [SizingKind::Polyline, SizingKind::Arc] {
             let clicked = ui.button(format!("{}…", kind.label())).clicked();
@@ -168,13 +167,16 @@ fn run_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     out.push_if(key_button(ui, "Step one cycle", ".").clicked(), Action::Step);
     out.push_if(key_button(ui, "Reset to start", "R").clicked(), Action::Reset);
     ui.separator();
+    // Below the run entries, so the rows above keep their places (the
+    // browser tests click them by position).
+    ui.menu_button("Parameter preset", |ui| preset_menu(app, ui, out));
     out.push_if(ui.button("Compare…").clicked(), Action::OpenCompare);
 }
 
 /// Run → Parameter preset: one radio per preset, checked when the
 /// parameters are in it; choosing one writes its values over the
-/// parameters in force (the others stay), undoably like any parameter
-/// change.
+/// parameters in force (the others stay), like any parameter change
+/// (persisted; undo covers map edits only).
 fn preset_menu(app: &BugApp, ui: &mut egui::Ui, out: &mut Actions) {
     let current = Preset::of(&app.doc().params);
     for &preset in Preset::ALL {
